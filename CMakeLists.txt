@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.22)
+project(tether VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the 1 kHz controller and the lockstep simulator are only meaningful
+# when optimised, and the benchmarks quote Release figures.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+
+enable_testing()
+
+add_subdirectory(components)
+add_subdirectory(tools)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,10 @@
+# Layers, dependencies pointing down only:
+#   model (Eigen only)  <-  components (no DDS)  <-  runtime (lockstep executor, deployment)
+add_subdirectory(model)
+add_subdirectory(operator)
+add_subdirectory(master)
+add_subdirectory(slave)
+add_subdirectory(environment)
+add_subdirectory(relay)
+add_subdirectory(controller)
+add_subdirectory(runtime)

@@ -1,0 +1,73 @@
+// The samples components exchange. They are plain structs so the same component code runs
+// in the lockstep executor and behind a DDS host; the IDL types mirror them.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "model/teleop_model.h"
+
+namespace tether {
+
+// The operator's intent and arm impedance. The hand holds the master, so the arm is
+// coupled to it mechanically: the master integrates the coupled dynamics (eq 3) from this
+// law instead of a force sampled once a period, which would add a lag the paper does not have.
+struct OperatorSample {
+  double stamp = 0.0;
+  double fh_star = 0.0;       // intentional force f_h* at stamp [N]
+  double fh_star_rate = 0.0;  // its rate, for a first-order hold over the period [N/s]
+  model::Impedance arm;
+};
+
+// The environment's contact law: a unilateral wall at x = 0 (free space x < 0).
+struct EnvironmentSample {
+  double stamp = 0.0;
+  double stiffness = 0.0;  // k_e [N/m]
+  double damping = 0.0;    // b_e [N s/m]
+};
+
+// One controller command: both device forces, its sequence number and send stamp.
+struct CommandSample {
+  std::uint64_t seq = 0;
+  double sent_at = 0.0;  // controller clock
+  double f_cs = 0.0;     // slave command [N]
+  double f_cm = 0.0;     // master command [N]
+};
+
+// A command as delivered: the time it reaches the device (its device clock).
+struct DeliveredCommand {
+  CommandSample command;
+  double arrival = 0.0;
+};
+
+// What a device publishes each period.
+struct DeviceSample {
+  double stamp = 0.0;  // sample time, device clock
+  double x = 0.0;      // position [m]
+  double v = 0.0;      // velocity [m/s]
+  double force = 0.0;  // measured interaction force: f_h (master) or f_e (slave) [N]
+  // Echo of the command in force at `stamp` (controller-math §4.1).
+  bool has_command = false;
+  std::uint64_t command_seq = 0;
+  double command_sent_at = 0.0;     // controller clock
+  double command_applied_at = 0.0;  // device clock
+};
+
+enum class RelayChannel : std::uint8_t {
+  kCommandToSlave = 0,
+  kCommandToMaster = 1,
+  kSlaveToController = 2,
+  kMasterToController = 3,
+};
+constexpr std::size_t kRelayChannels = 4;
+
+// The relay's record of one forwarded sample.
+struct RelayStamp {
+  std::uint64_t seq = 0;
+  RelayChannel channel = RelayChannel::kCommandToSlave;
+  double ingress = 0.0;
+  double egress = 0.0;
+  double imposed = 0.0;  // the delay it imposed [s]
+};
+
+}  // namespace tether

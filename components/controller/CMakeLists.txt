@@ -1,0 +1,3 @@
+add_library(tether_controller controller.cpp)
+target_link_libraries(tether_controller PUBLIC tether_model)
+target_include_directories(tether_controller PUBLIC ${PROJECT_SOURCE_DIR}/components)

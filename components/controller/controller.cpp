@@ -1,0 +1,158 @@
+#include "controller/controller.h"
+
+#include <cmath>
+
+#include "common/param_error.h"
+
+namespace tether {
+namespace {
+
+model::ControllerCoreConfig core_config(const ControllerParams& p) {
+  model::ControllerCoreConfig c;
+  c.known = p.known;
+  c.gains = p.gains;
+  c.period_s = p.period_s;
+  c.max_round_trip_s = p.max_round_trip_s;
+  c.predictor = p.predictor;
+  c.u_init = p.u_init;
+  if (p.delay_model == DelayModelKind::kKnown) c.known_delay = p.known_delay;
+  return c;
+}
+
+}  // namespace
+
+void ControllerParams::validate() const {
+  require_positive(period_s, "period_s");
+  require_positive(known.tool.mass, "tool.mass");
+  require_non_negative(known.tool.damping, "tool.damping");
+  require_non_negative(known.tool.stiffness, "tool.stiffness");
+  require(known.alpha_p != 0.0, "alpha_p", known.alpha_p, "must be non-zero");
+  require(known.alpha_f != 0.0, "alpha_f", known.alpha_f, "must be non-zero");
+  for (int i = 0; i < 2; ++i) require(gains.omega(i) < 0.0, "omega", gains.omega(i), "must be < 0");
+  for (int i = 0; i < 6; ++i) {
+    require(gains.upsilon(i) < 0.0, "upsilon", gains.upsilon(i), "must be < 0");
+    require(gains.p(i) > 0.0, "p", gains.p(i), "must be > 0");
+  }
+  require_positive(gains.lambda, "lambda");
+  for (int i = 0; i < model::kThetaSize; ++i) {
+    const std::string n = std::to_string(i);
+    require(gains.gamma(i) >= 0.0, "gamma[" + n + "]", gains.gamma(i), "must be >= 0");
+    require(gains.theta_min(i) <= gains.theta_max(i), "theta_min[" + n + "]",
+            gains.theta_min(i), "must be <= theta_max (" + to_text(gains.theta_max(i)) + ")");
+    require(gains.theta_init(i) >= gains.theta_min(i) && gains.theta_init(i) <= gains.theta_max(i),
+            "theta_init[" + n + "]", gains.theta_init(i), "must lie within the bounds");
+  }
+  // det B_R is bilinear in (1/M1, 1/M2): its extremes over the bounds are at the corners, so
+  // one sign there keeps B_R invertible for every estimate the projection allows (§3.4).
+  const model::TeleopModel model(known);
+  double lo = 1e300;
+  double hi = -1e300;
+  for (double p3 : {gains.theta_min(2), gains.theta_max(2)}) {
+    for (double p7 : {gains.theta_min(6), gains.theta_max(6)}) {
+      model::Theta th = gains.theta_init;
+      th(2) = p3;
+      th(6) = p7;
+      model::Mat6 A;
+      model::Mat62 B;
+      model::Vec6 b;
+      model.build(th, A, B, b);
+      const double det = model::TeleopModel::det2(model::TeleopModel::controlled_rows(B));
+      lo = std::min(lo, det);
+      hi = std::max(hi, det);
+    }
+  }
+  require(lo > 1e-6 || hi < -1e-6, "theta_min", lo,
+          "bounds of 1/M1 and 1/M2 allow a singular input matrix (det B_R range [" +
+              to_text(lo) + ", " + to_text(hi) + "])");
+  require_positive(max_round_trip_s, "max_round_trip_s");
+  if (delay_model == DelayModelKind::kKnown) {
+    require(known_delay != nullptr, "known_delay", "none", "delay_model known needs a profile");
+  }
+  if (delay_model == DelayModelKind::kConstant) {
+    require_non_negative(constant_delay_s, "constant_delay_s");
+    require(constant_delay_s <= max_round_trip_s, "constant_delay_s", constant_delay_s,
+            "must be <= max_round_trip_s (" + to_text(max_round_trip_s) + ")");
+  }
+}
+
+Controller::Controller(const ControllerParams& params)
+    : params_(params),
+      core_((params.validate(), core_config(params))),
+      round_trip_(params.period_s, params.stamps),
+      tool_(params.known.tool, params.known.alpha_f, params.period_s) {}
+
+double Controller::predicted_m(double t_k) const {
+  switch (params_.delay_model) {
+    case DelayModelKind::kKnown:
+      return params_.known_delay->m(t_k);
+    case DelayModelKind::kConstant:
+      return t_k - params_.constant_delay_s;
+    case DelayModelKind::kMeasured:
+    default:
+      // Holding the round trip predicts that m advances one period per period.
+      return round_trip_.m() + params_.period_s;
+  }
+}
+
+ControllerOutput Controller::step(long k, const ControllerInputs& in) {
+  const double t_k = static_cast<double>(k) * params_.period_s;
+  ControllerOutput out;
+  out.command.seq = static_cast<std::uint64_t>(k);
+  out.command.sent_at = t_k;
+
+  const bool have = in.master && in.slave && in.master->has_command && in.slave->has_command;
+  if (!have) {
+    // Nothing has made the round trip yet: keep sending the command the devices started with,
+    // which is also what the controller's history assumes (§13.1).
+    out.command.f_cs = params_.u_init(0);
+    out.command.f_cm = params_.u_init(1);
+    out.telemetry = telemetry_;
+    return out;
+  }
+  const DeviceSample& ms = *in.master;
+  const DeviceSample& ss = *in.slave;
+  const bool fresh = ss.stamp > last_slave_stamp_;
+  last_slave_stamp_ = std::max(last_slave_stamp_, ss.stamp);
+  last_master_stamp_ = std::max(last_master_stamp_, ms.stamp);
+
+  const bool had_estimate = round_trip_.has_value();
+  const double m_pred = had_estimate ? predicted_m(t_k) : 0.0;
+  double m_k;
+  if (fresh) {
+    m_k = round_trip_.update(
+        t_k, {ss.stamp, ss.command_sent_at, ss.command_applied_at});
+  } else {
+    m_k = round_trip_.hold(t_k);
+  }
+  const double m_measured = m_k;
+  if (params_.delay_model == DelayModelKind::kConstant) m_k = t_k - params_.constant_delay_s;
+
+  const model::KnownDynamics& kd = params_.known;
+  if (!core_.started()) {
+    tool_.reset(ms.x, ms.v, ms.force, ss.force);
+    core_.start(k);
+  } else {
+    tool_.step(ms.force, ss.force);
+  }
+  const model::Vec6 X = model::to_state(kd.alpha_p, ms.x, ms.v, ss.x, ss.v, tool_.x(), tool_.v());
+  const model::ControllerStep& s = core_.step(k, X, m_k);
+
+  out.command.f_cs = s.u(0);
+  out.command.f_cm = s.u(1);
+  ControllerTelemetry& tm = telemetry_;
+  tm.active = true;
+  tm.m = s.m;
+  tm.d = t_k - m_measured;
+  tm.q = s.q_end;
+  tm.qdot = s.qdot;
+  tm.dd_dt = round_trip_.rate();
+  tm.margin = 1.0 - tm.dd_dt;
+  tm.model_error = had_estimate ? m_measured - m_pred : 0.0;
+  tm.X = X;
+  tm.theta = s.theta;
+  tm.y = s.y;
+  out.telemetry = tm;
+  return out;
+}
+
+}  // namespace tether

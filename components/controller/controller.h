@@ -1,0 +1,81 @@
+// The controller component: turns the newest delayed device samples into the 6-state X_k
+// (synthesising the virtual tool from the delayed forces), measures m_k from the echoed
+// command stamps on its own clock, runs the adaptive predictive controller and stamps the
+// command it sends. Real-time safe after construction.
+#pragma once
+
+#include <memory>
+
+#include "common/samples.h"
+#include "model/adaptive_controller.h"
+#include "model/delay_model.h"
+#include "model/virtual_tool.h"
+
+namespace tether {
+
+enum class DelayModelKind {
+  kKnown,     // m_k from stamps, the future from the deployment's known profile (the paper)
+  kMeasured,  // m_k from stamps, the current round trip held for the future
+  kConstant,  // m = t - d0: the constant-delay controller of the paper's ref. [1]
+};
+
+struct ControllerParams {
+  double period_s = 1e-3;
+  model::KnownDynamics known;
+  model::ControllerGains gains;
+  model::PredictorKind predictor = model::PredictorKind::kTwoStack;
+  double max_round_trip_s = 0.5;
+  DelayModelKind delay_model = DelayModelKind::kKnown;
+  model::StampResolution stamps = model::StampResolution::kSubSample;
+  double constant_delay_s = 0.0;
+  model::Vec2 u_init = model::Vec2::Zero();
+  std::shared_ptr<const model::KnownDelay> known_delay;  // required by kKnown
+  void validate() const;                                 // throws ParamError
+};
+
+struct ControllerInputs {
+  const DeviceSample* master = nullptr;  // newest delivered; nullptr: none ever
+  const DeviceSample* slave = nullptr;
+};
+
+struct ControllerTelemetry {
+  bool active = false;  // false until both devices have echoed a command
+  double d = 0.0;       // measured round trip t - m
+  double m = 0.0;       // m_k used by the controller
+  double q = 0.0;       // q(t_k): the end of the prediction horizon
+  double qdot = 1.0;
+  double dd_dt = 0.0;   // measured rate of the round trip
+  double margin = 1.0;  // 1 - dd/dt: the paper needs it > 0 (16)
+  double model_error = 0.0;  // measured m - the delay model's own prediction of it
+  model::Vec6 X = model::Vec6::Zero();
+  model::Theta theta = model::Theta::Zero();
+  model::Vec2 y = model::Vec2::Zero();
+};
+
+struct ControllerOutput {
+  CommandSample command;
+  ControllerTelemetry telemetry;
+};
+
+class Controller {
+ public:
+  explicit Controller(const ControllerParams& params);
+  // Tick k at controller time t_k = k * period.
+  ControllerOutput step(long k, const ControllerInputs& in);
+
+  const model::AdaptivePredictiveController& core() const { return core_; }
+  const model::RoundTripEstimator& round_trip() const { return round_trip_; }
+
+ private:
+  double predicted_m(double t_k) const;
+
+  ControllerParams params_;
+  model::AdaptivePredictiveController core_;
+  model::RoundTripEstimator round_trip_;
+  model::VirtualTool tool_;
+  double last_slave_stamp_ = -1e300;
+  double last_master_stamp_ = -1e300;
+  ControllerTelemetry telemetry_;
+};
+
+}  // namespace tether

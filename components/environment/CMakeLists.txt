@@ -1,0 +1,3 @@
+add_library(tether_environment environment.cpp)
+target_link_libraries(tether_environment PUBLIC tether_model)
+target_include_directories(tether_environment PUBLIC ${PROJECT_SOURCE_DIR}/components)

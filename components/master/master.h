@@ -1,0 +1,32 @@
+// Master device held by the operator (eqs 1-3). Each period it applies the commands the
+// relay delivered at their arrival times, integrates the coupled master-arm dynamics with
+// RK4 at a 0.1 ms sub-step, and publishes its state, the hand force f_h and the echo of the
+// command in force.
+#pragma once
+
+#include "common/device_integrator.h"
+#include "common/device_params.h"
+#include "common/samples.h"
+
+namespace tether {
+
+struct MasterInputs {
+  const OperatorSample* op = nullptr;  // newest operator sample; nullptr: none yet (no hand)
+  const DeliveredCommand* commands = nullptr;
+  std::size_t n_commands = 0;
+};
+
+class MasterDevice {
+ public:
+  MasterDevice(const DeviceParams& params, double t0);
+  DeviceSample step(double t, const MasterInputs& in);
+  const DeviceIntegrator& integrator() const { return integ_; }
+
+ private:
+  DeviceParams params_;
+  DeviceIntegrator integ_;
+  OperatorSample op_;  // the hand's law currently coupled to the device
+  bool has_op_ = false;
+};
+
+}  // namespace tether

@@ -1,0 +1,121 @@
+// The adaptive model-predictive controller for variable delay (paper §IV-V), discretised
+// exactly as controller-math §8 and §13: observer and w over the sub-intervals where the
+// observed command switches, projected adaptation, prediction over the commands in flight,
+// output regulation. Real-time safe: after construction, step() never allocates.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "model/known_delay.h"
+#include "model/teleop_model.h"
+#include "model/window_product.h"
+
+namespace tether::model {
+
+struct ControllerGains {
+  Vec2 omega = Vec2::Constant(-50.0);   // diag of Ω (34), negative
+  Vec6 upsilon = Vec6::Constant(-50.0); // diag of Υ (37), negative
+  Vec6 p = Vec6::Constant(10.0);        // diag of P (43)
+  double lambda = 10.0;                 // λ of the outputs (27)-(28) [CHOICE 7]
+  Theta gamma;                          // diag of Γ (45)
+  Theta theta_min;
+  Theta theta_max;
+  Theta theta_init;
+};
+
+enum class PredictorKind { kTwoStack, kDirect };
+
+struct ControllerCoreConfig {
+  KnownDynamics known;
+  ControllerGains gains;
+  double period_s = 1e-3;
+  double max_round_trip_s = 0.5;  // sizes the ring of pieces in flight
+  PredictorKind predictor = PredictorKind::kTwoStack;
+  Vec2 u_init = Vec2::Zero();     // command assumed in force before the first step (§13.1)
+  double det_epsilon = 1e-9;      // |det B_R| below this holds the previous command (§3.4)
+  // Known delay: pieces have the lengths of the known q (the paper's assumption). Null: the
+  // current round trip is held for the commands in flight (measured and constant delay).
+  std::shared_ptr<const KnownDelay> known_delay;
+};
+
+// Everything one step computed; the fields match the reference trace's columns (§13.7).
+struct ControllerStep {
+  long k = 0;
+  double m = 0.0;
+  Vec6 X = Vec6::Zero();
+  Vec6 xbar = Vec6::Zero();
+  Vec6 xhat = Vec6::Zero();  // X̂(q(t_k))
+  Vec6 r = Vec6::Zero();
+  Vec6 psi = Vec6::Zero();
+  Theta theta = Theta::Zero();
+  Vec2 y = Vec2::Zero();
+  Vec2 u = Vec2::Zero();
+  double q_end = 0.0;  // q(t_k): the end of the prediction horizon
+  double qdot = 1.0;
+  long j0 = 0;
+  bool held = false;   // B_R was near-singular and the previous command was kept
+};
+
+class AdaptivePredictiveController {
+ public:
+  explicit AdaptivePredictiveController(const ControllerCoreConfig& config);
+
+  // First step at grid index k0: the history of commands j < k0 holds u_init with θ̂_init.
+  void start(long k0);
+  bool started() const { return started_; }
+
+  // One step at t_k = k Ts with the observed state X_k and the delay argument m_k (already
+  // monotonic; the delay model guarantees that). k must advance by exactly one per call.
+  const ControllerStep& step(long k, const Vec6& X, double m_k);
+
+  const ControllerStep& last() const { return out_; }
+  std::uint64_t held_count() const { return held_count_; }
+  // Steps whose m_k was older than max_round_trip_s allows and was clamped to it.
+  std::uint64_t horizon_clamps() const { return horizon_clamps_; }
+  std::size_t ring_capacity() const { return ring_.size(); }
+  const TeleopModel& model() const { return model_; }
+  const ControllerCoreConfig& config() const { return cfg_; }
+
+ private:
+  struct Piece {
+    Mat6 A = Mat6::Zero();
+    Mat62 B = Mat62::Zero();
+    Vec6 b = Vec6::Zero();
+    Vec6 c = Vec6::Zero();
+    Vec2 u = Vec2::Zero();
+    double Q = 0.0;  // σ-frame start q(t_j) (known delay only)
+  };
+  Piece& piece(long j) { return ring_[slot(j)]; }
+  std::size_t slot(long j) const {
+    const long n = static_cast<long>(ring_.size());
+    return static_cast<std::size_t>(((j % n) + n) % n);
+  }
+  double t(long j) const { return static_cast<double>(j) * cfg_.period_s; }
+  long grid_index(double s) const;
+  double piece_start(long j) const;  // Q_j
+  void observe(long k, const Vec6& X, double m_k);
+  void integrate_interval(double a, double b, long j, long k, const Vec6& V);
+  void predict(long k, long j0, long jm, double m_k, const Vec6& e);
+  void control(long k);
+
+  ControllerCoreConfig cfg_;
+  TeleopModel model_;
+  std::vector<Piece> ring_;
+  std::unique_ptr<WindowProduct> window_;
+
+  bool started_ = false;
+  long k_first_ = 0;
+  long k_prev_ = 0;
+  double m_prev_ = 0.0;
+  Vec6 x_prev_ = Vec6::Zero();
+  Vec6 xbar_ = Vec6::Zero();
+  Vec6 w_ = Vec6::Zero();
+  Theta theta_ = Theta::Zero();
+  ControllerStep out_;
+  std::uint64_t held_count_ = 0;
+  std::uint64_t horizon_clamps_ = 0;
+};
+
+}  // namespace tether::model

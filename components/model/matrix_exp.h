@@ -1,0 +1,20 @@
+// Matrix exponentials used by the discretisation (controller-math §8). Eigen's
+// MatrixFunctions (scaling and squaring with Padé) is instantiated once, here, for the
+// fixed sizes we need; fixed sizes mean no heap allocation.
+#pragma once
+
+#include "model/types.h"
+
+namespace tether::model {
+
+using Mat6x6 = Eigen::Matrix<double, 6, 6>;
+
+Mat7 expm(const Mat7& M);
+Mat6x6 expm(const Mat6x6& M);
+Mat2 expm(const Mat2& M);
+
+// The transition of one piece of the prediction (§8.2 step 5):
+// exp([[A, c], [0, 0]] * dt), a 7x7 matrix whose top-right column is the forced response.
+Mat7 piece_transition(const Mat6& A, const Vec6& c, double dt);
+
+}  // namespace tether::model

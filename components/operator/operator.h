@@ -1,0 +1,29 @@
+// Operator model: the arm's passive impedance (eq 2) and the intentional force f_h*(t),
+// a raised-cosine profile through knots taken from the deployment (controller-math §10).
+#pragma once
+
+#include <vector>
+
+#include "common/samples.h"
+#include "model/raised_cosine.h"
+
+namespace tether {
+
+struct OperatorParams {
+  model::Impedance arm{0.35, 5.0, 5.0};
+  std::vector<model::Knot> intent;  // f_h* knots [s, N], strictly increasing in t
+  void validate() const;            // throws ParamError
+};
+
+class Operator {
+ public:
+  explicit Operator(const OperatorParams& params);
+  OperatorSample step(double t) const;
+  double intent_at(double t) const { return profile_.at(t).value; }
+
+ private:
+  OperatorParams params_;
+  model::RaisedCosineProfile profile_;
+};
+
+}  // namespace tether

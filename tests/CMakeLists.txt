@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One binary per layer keeps rebuilds small; each test names the behaviour it checks.
+add_executable(tether-unit-tests
+  unit/test_teleop_model.cpp
+  unit/test_matrix_exp.cpp
+  unit/test_window_product.cpp
+  unit/test_known_delay.cpp
+  unit/test_delay_model.cpp
+  unit/test_projection.cpp
+  unit/test_predictor_exact.cpp
+  unit/test_expression.cpp
+  unit/test_delay_profile.cpp
+  unit/test_rtt_trace_file.cpp
+)
+target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime GTest::gtest_main)
+target_compile_definitions(tether-unit-tests PRIVATE TETHER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
