@@ -17,3 +17,12 @@ add_executable(tether-unit-tests
 target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime GTest::gtest_main)
 target_compile_definitions(tether-unit-tests PRIVATE TETHER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
+
+# Scenario tests: whole runs in the lockstep simulator and the reference replay.
+add_executable(tether-scenario-tests
+  scenario/test_reference_replay.cpp
+)
+target_link_libraries(tether-scenario-tests PRIVATE tether_runtime GTest::gtest_main)
+target_include_directories(tether-scenario-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tether-scenario-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tether-scenario-tests DISCOVERY_TIMEOUT 60)

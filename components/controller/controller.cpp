@@ -5,9 +5,8 @@
 #include "common/param_error.h"
 
 namespace tether {
-namespace {
-
-model::ControllerCoreConfig core_config(const ControllerParams& p) {
+model::ControllerCoreConfig ControllerParams::core_config() const {
+  const ControllerParams& p = *this;
   model::ControllerCoreConfig c;
   c.known = p.known;
   c.gains = p.gains;
@@ -18,8 +17,6 @@ model::ControllerCoreConfig core_config(const ControllerParams& p) {
   if (p.delay_model == DelayModelKind::kKnown) c.known_delay = p.known_delay;
   return c;
 }
-
-}  // namespace
 
 void ControllerParams::validate() const {
   require_positive(period_s, "period_s");
@@ -77,7 +74,7 @@ void ControllerParams::validate() const {
 
 Controller::Controller(const ControllerParams& params)
     : params_(params),
-      core_((params.validate(), core_config(params))),
+      core_((params.validate(), params.core_config())),
       round_trip_(params.period_s, params.stamps),
       tool_(params.known.tool, params.known.alpha_f, params.period_s) {}
 

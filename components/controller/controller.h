@@ -31,6 +31,7 @@ struct ControllerParams {
   model::Vec2 u_init = model::Vec2::Zero();
   std::shared_ptr<const model::KnownDelay> known_delay;  // required by kKnown
   void validate() const;                                 // throws ParamError
+  model::ControllerCoreConfig core_config() const;       // what the math layer needs
 };
 
 struct ControllerInputs {
