@@ -15,7 +15,8 @@ add_executable(tether-unit-tests
   unit/test_rtt_trace_file.cpp
 )
 target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime GTest::gtest_main)
-target_compile_definitions(tether-unit-tests PRIVATE TETHER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tether-unit-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
 
 # Scenario tests: whole runs in the lockstep simulator and the reference replay.

@@ -49,6 +49,7 @@ struct ControllerTelemetry {
   double margin = 1.0;  // 1 - dd/dt: the paper needs it > 0 (16)
   double model_error = 0.0;  // measured m - the delay model's own prediction of it
   model::Vec6 X = model::Vec6::Zero();
+  model::Vec6 xhat = model::Vec6::Zero();  // the prediction X̂(q(t_k))
   model::Theta theta = model::Theta::Zero();
   model::Vec2 y = model::Vec2::Zero();
 };

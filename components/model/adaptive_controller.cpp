@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "model/matrix_exp.h"
+#include "model/projection.h"
 
 namespace tether::model {
 namespace {
@@ -204,7 +205,7 @@ const ControllerStep& AdaptivePredictiveController::step(long k, const Vec6& X, 
   // Projected adaptation (§3.3): clipping the Euler step is the directional projection.
   const Mat67 Y = model_.regressor(X, piece(jm).u);
   const Theta step = g.gamma.cwiseProduct(Y.transpose() * g.p.cwiseProduct(r));
-  theta_ = (theta_ + cfg_.period_s * step).cwiseMax(g.theta_min).cwiseMin(g.theta_max);
+  theta_ = project_step(theta_, cfg_.period_s * step, g.theta_min, g.theta_max);
   Piece& pk = piece(k);
   model_.build(theta_, pk.A, pk.B, pk.b);
 

@@ -1,1 +1,66 @@
+// m, q and dq/dt of the known split delay against the paper's cosine in closed form.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "model/delay_profile.h"
+#include "model/known_delay.h"
+
+namespace tether::model {
+namespace {
+
+double d(double t) { return 0.1 - 0.1 * std::cos(M_PI * t / 10.0); }
+double ddot(double t) { return 0.01 * M_PI * std::sin(M_PI * t / 10.0); }
+
+KnownDelay paper_split() {
+  auto rt = std::make_shared<CosineDelay>(0.1, 0.1, 20.0, 0.0);
+  return KnownDelay(std::make_shared<ScaledDelay>(rt, 0.5), std::make_shared<ScaledDelay>(rt, 0.5));
+}
+
+TEST(KnownDelay, MAndItsRateMatchTheClosedFormOfTheSplitCosine) {
+  const KnownDelay kd = paper_split();
+  for (double t = 0.0; t <= 40.0; t += 0.0137) {
+    const double p = t - d(t) / 2.0;
+    EXPECT_NEAR(kd.m(t), p - d(p) / 2.0, 1e-13);
+    EXPECT_NEAR(kd.mdot(t), (1.0 - ddot(p) / 2.0) * (1.0 - ddot(t) / 2.0), 1e-14);
+  }
+}
+
+TEST(KnownDelay, QInvertsMAndItsRateIsTheReciprocalOfMdotAtQ) {
+  const KnownDelay kd = paper_split();
+  double lo = 10.0, hi = 0.0;
+  for (double s = 0.0; s <= 40.0; s += 0.0071) {
+    const double q = kd.q(s);
+    EXPECT_NEAR(kd.m(q), s, 1e-13);
+    const double qd = kd.qdot(s);
+    // A central difference of q confirms the slope.
+    const double h = 1e-5;
+    EXPECT_NEAR(qd, (kd.q(s + h) - kd.q(s - h)) / (2 * h), 1e-7);
+    lo = std::min(lo, qd);
+    hi = std::max(hi, qd);
+  }
+  // §4: dq/dt in [0.970, 1.032] for this profile.
+  EXPECT_GT(lo, 0.969);
+  EXPECT_LT(hi, 1.033);
+}
+
+TEST(KnownDelay, EffectiveRoundTripDiffersFromDByAtMostAboutOneMillisecond) {
+  const KnownDelay kd = paper_split();
+  double worst = 0.0;
+  for (double t = 0.0; t <= 40.0; t += 0.001) worst = std::max(worst, std::abs(t - kd.m(t) - d(t)));
+  EXPECT_LT(worst, 1.04e-3);  // §4: 1.03 ms
+  EXPECT_GT(worst, 0.9e-3);
+}
+
+TEST(KnownDelay, ArrivalSolvesTheArrivalIndexedDelay) {
+  const CosineDelay tau(0.05, 0.05, 20.0, 0.0);
+  for (double s = 0.0; s < 40.0; s += 0.37) {
+    const double a = KnownDelay::arrival(tau, s);
+    EXPECT_NEAR(a - tau.value(a), s, 1e-12);
+    EXPECT_GE(a, s);
+  }
+}
+
+}  // namespace
+}  // namespace tether::model
