@@ -27,3 +27,23 @@ target_link_libraries(tether-scenario-tests PRIVATE tether_runtime GTest::gtest_
 target_include_directories(tether-scenario-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-scenario-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-scenario-tests DISCOVERY_TIMEOUT 60)
+target_sources(tether-scenario-tests PRIVATE
+  scenario/test_paper_scenario.cpp
+  scenario/test_lockstep_determinism.cpp
+  scenario/test_stamped_delay.cpp
+)
+
+# Allocation counting replaces the global operator new: it gets a binary of its own.
+add_executable(tether-allocation-tests unit/test_no_allocation.cpp)
+target_link_libraries(tether-allocation-tests PRIVATE tether_runtime GTest::gtest_main)
+target_include_directories(tether-allocation-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tether-allocation-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tether-allocation-tests DISCOVERY_TIMEOUT 60)
+
+# The command line as a user runs it.
+add_executable(tether-cli-tests cli/test_sim_cli.cpp)
+target_link_libraries(tether-cli-tests PRIVATE GTest::gtest_main)
+add_dependencies(tether-cli-tests tether)
+target_compile_definitions(tether-cli-tests PRIVATE
+  TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TETHER_BIN="$<TARGET_FILE:tether>")
+gtest_discover_tests(tether-cli-tests DISCOVERY_TIMEOUT 60)

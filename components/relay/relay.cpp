@@ -81,8 +81,13 @@ std::size_t Relay::collect_due(RelayChannel ch, double now) {
   }
   size_[i] = kept;
   // A profile with tau' >= 1 can make a later sample due first: deliver in arrival order.
-  std::stable_sort(due_.begin(), due_.begin() + static_cast<long>(n_due),
-                   [](const Held& a, const Held& b) { return a.egress < b.egress; });
+  // Insertion sort: stable, allocation-free (std::stable_sort takes a buffer from the heap),
+  // and linear on the already-ordered input a causal profile gives.
+  for (std::size_t k = 1; k < n_due; ++k) {
+    for (std::size_t j = k; j > 0 && due_[j].egress < due_[j - 1].egress; --j) {
+      std::swap(due_[j], due_[j - 1]);
+    }
+  }
   for (std::size_t k = 0; k < n_due; ++k) {
     last_[i] = {due_[k].seq, ch, due_[k].ingress, due_[k].egress,
                 due_[k].egress - due_[k].ingress};

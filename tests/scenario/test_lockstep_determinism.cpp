@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "runtime/lockstep_executor.h"
+#include "support/paper.h"
+
+namespace tether {
+namespace {
+
+std::vector<runtime::RecordRow> record(const runtime::Deployment& d) {
+  std::vector<runtime::RecordRow> rows;
+  runtime::LockstepExecutor exec(d);
+  exec.run([&](const runtime::RecordRow& r) { rows.push_back(r); });
+  return rows;
+}
+
+bool bit_identical(const runtime::RecordRow& a, const runtime::RecordRow& b) {
+  const double va[] = {a.t, a.master.x, a.master.v, a.master.force, a.slave.x, a.slave.v,
+                       a.slave.force, a.xt, a.command.f_cm, a.command.f_cs, a.telemetry.m,
+                       a.telemetry.q, a.telemetry.theta(4), a.telemetry.y(0)};
+  const double vb[] = {b.t, b.master.x, b.master.v, b.master.force, b.slave.x, b.slave.v,
+                       b.slave.force, b.xt, b.command.f_cm, b.command.f_cs, b.telemetry.m,
+                       b.telemetry.q, b.telemetry.theta(4), b.telemetry.y(0)};
+  return std::memcmp(va, vb, sizeof va) == 0;
+}
+
+TEST(LockstepExecutor, SameDeploymentGivesBitIdenticalRecordings) {
+  // Through contact (20.1 s), so the adaptation of K2/M2 is exercised too.
+  const runtime::Deployment d = test::paper_deployment({"duration_s=22"});
+  const auto first = record(d);
+  const auto second = record(d);
+  ASSERT_EQ(first.size(), second.size());
+  ASSERT_EQ(first.size(), 22001u);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    ASSERT_TRUE(bit_identical(first[i], second[i])) << "rows differ at t = " << first[i].t;
+  }
+}
+
+TEST(LockstepExecutor, AChangedGainChangesTheRecording) {
+  // The determinism check above must be able to fail: a tiny change shows up.
+  const auto a = record(test::paper_deployment({"duration_s=2"}));
+  const auto b = record(test::paper_deployment({"duration_s=2", "controller.lambda=10.000001"}));
+  ASSERT_EQ(a.size(), b.size());
+  bool differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i) differs = differs || !bit_identical(a[i], b[i]);
+  EXPECT_TRUE(differs);
+}
+
+}  // namespace
+}  // namespace tether

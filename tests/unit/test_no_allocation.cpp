@@ -1,0 +1,77 @@
+// The 1 kHz path allocates nothing: a counting global operator new in this binary only.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "controller/controller.h"
+#include "runtime/lockstep_executor.h"
+#include "support/paper.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace tether {
+namespace {
+
+TEST(NoAllocation, ControllerStepNeverAllocates) {
+  const runtime::Deployment d = test::paper_deployment();
+  Controller controller(d.controller);
+  DeviceSample master, slave;
+  master.has_command = slave.has_command = true;
+  master.x = slave.x = -0.05;
+  long allocations_in_step = 0;
+  for (long k = 0; k < 3000; ++k) {
+    const double t = static_cast<double>(k) * 1e-3;
+    // A plausible moving plant, echoing the command sent 60 ms earlier.
+    master.stamp = slave.stamp = t - 0.03;
+    master.x = -0.05 + 0.01 * std::sin(t);
+    slave.x = master.x + 1e-4 * std::cos(3 * t);
+    master.v = 0.01 * std::cos(t);
+    slave.v = master.v;
+    master.force = 0.2 * std::sin(2 * t);
+    master.command_sent_at = slave.command_sent_at = t - 0.06;
+    master.command_applied_at = slave.command_applied_at = t - 0.03;
+    const long before = g_allocations.load();
+    const ControllerOutput out = controller.step(k, {&master, &slave});
+    allocations_in_step += g_allocations.load() - before;
+    ASSERT_TRUE(std::isfinite(out.command.f_cm));
+  }
+  EXPECT_EQ(allocations_in_step, 0);
+  EXPECT_TRUE(controller.core().started());
+}
+
+TEST(NoAllocation, WholeLockstepTickAllocatesNothingInSteadyState) {
+  // Devices, relay and controller together; the counter may move only while setting up.
+  const runtime::Deployment d = test::paper_deployment({"duration_s=25"});
+  long at_1s = -1, at_25s = -1;
+  runtime::LockstepExecutor exec(d);
+  exec.run([&](const runtime::RecordRow& r) {
+    if (std::abs(r.t - 1.0) < 1e-9) at_1s = g_allocations.load();
+    if (std::abs(r.t - 25.0) < 1e-9) at_25s = g_allocations.load();
+  });
+  ASSERT_GE(at_1s, 0);
+  ASSERT_GE(at_25s, 0);
+  EXPECT_EQ(at_25s, at_1s);
+}
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  const long before = g_allocations.load();
+  auto* p = new std::vector<int>(10);
+  delete p;
+  EXPECT_GE(g_allocations.load() - before, 2);
+}
+
+}  // namespace
+}  // namespace tether
