@@ -16,8 +16,7 @@ struct DeviceParams {
     require_positive(device.mass, "mass");
     require_non_negative(device.damping, "damping");
     require_non_negative(device.stiffness, "stiffness");
-    require(substep_s > 0.0 && substep_s <= 1e-3, "substep_s", substep_s,
-            "must be in (0, 0.001]");
+    require(substep_s > 0.0 && substep_s <= 1e-3, "substep_s", substep_s, "must be in (0, 0.001]");
   }
 };
 

@@ -34,8 +34,8 @@ void ControllerParams::validate() const {
   for (int i = 0; i < model::kThetaSize; ++i) {
     const std::string n = std::to_string(i);
     require(gains.gamma(i) >= 0.0, "gamma[" + n + "]", gains.gamma(i), "must be >= 0");
-    require(gains.theta_min(i) <= gains.theta_max(i), "theta_min[" + n + "]",
-            gains.theta_min(i), "must be <= theta_max (" + to_text(gains.theta_max(i)) + ")");
+    require(gains.theta_min(i) <= gains.theta_max(i), "theta_min[" + n + "]", gains.theta_min(i),
+            "must be <= theta_max (" + to_text(gains.theta_max(i)) + ")");
     require(gains.theta_init(i) >= gains.theta_min(i) && gains.theta_init(i) <= gains.theta_max(i),
             "theta_init[" + n + "]", gains.theta_init(i), "must lie within the bounds");
   }
@@ -59,8 +59,8 @@ void ControllerParams::validate() const {
     }
   }
   require(lo > 1e-6 || hi < -1e-6, "theta_min", lo,
-          "bounds of 1/M1 and 1/M2 allow a singular input matrix (det B_R range [" +
-              to_text(lo) + ", " + to_text(hi) + "])");
+          "bounds of 1/M1 and 1/M2 allow a singular input matrix (det B_R range [" + to_text(lo) +
+              ", " + to_text(hi) + "])");
   require_positive(max_round_trip_s, "max_round_trip_s");
   if (delay_model == DelayModelKind::kKnown) {
     require(known_delay != nullptr, "known_delay", "none", "delay_model known needs a profile");
@@ -116,8 +116,7 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   const double m_pred = had_estimate ? predicted_m(t_k) : 0.0;
   double m_k;
   if (fresh) {
-    m_k = round_trip_.update(
-        t_k, {ss.stamp, ss.command_sent_at, ss.command_applied_at});
+    m_k = round_trip_.update(t_k, {ss.stamp, ss.command_sent_at, ss.command_applied_at});
   } else {
     m_k = round_trip_.hold(t_k);
   }

@@ -162,8 +162,8 @@ void AdaptivePredictiveController::control(long k) {
   for (int i = 0; i < 2; ++i) {
     const int row = i == 0 ? 3 : 5;
     const double psi_term = psi(row) + lam * psi(row - 1);
-    v(i) = inv_qdot * g.omega(i) * out_.y(i) - pk.A.row(row).dot(xh) - lam * xh(row) -
-           pk.b(row) - inv_qdot * psi_term;
+    v(i) = inv_qdot * g.omega(i) * out_.y(i) - pk.A.row(row).dot(xh) - lam * xh(row) - pk.b(row) -
+           inv_qdot * psi_term;
   }
   const Mat2 BR = TeleopModel::controlled_rows(pk.B);
   const double det = TeleopModel::det2(BR);

@@ -15,11 +15,11 @@
 namespace tether::model {
 
 struct ControllerGains {
-  Vec2 omega = Vec2::Constant(-50.0);   // diag of Ω (34), negative
-  Vec6 upsilon = Vec6::Constant(-50.0); // diag of Υ (37), negative
-  Vec6 p = Vec6::Constant(10.0);        // diag of P (43)
-  double lambda = 10.0;                 // λ of the outputs (27)-(28) [CHOICE 7]
-  Theta gamma;                          // diag of Γ (45)
+  Vec2 omega = Vec2::Constant(-50.0);    // diag of Ω (34), negative
+  Vec6 upsilon = Vec6::Constant(-50.0);  // diag of Υ (37), negative
+  Vec6 p = Vec6::Constant(10.0);         // diag of P (43)
+  double lambda = 10.0;                  // λ of the outputs (27)-(28) [CHOICE 7]
+  Theta gamma;                           // diag of Γ (45)
   Theta theta_min;
   Theta theta_max;
   Theta theta_init;
@@ -33,8 +33,8 @@ struct ControllerCoreConfig {
   double period_s = 1e-3;
   double max_round_trip_s = 0.5;  // sizes the ring of pieces in flight
   PredictorKind predictor = PredictorKind::kTwoStack;
-  Vec2 u_init = Vec2::Zero();     // command assumed in force before the first step (§13.1)
-  double det_epsilon = 1e-9;      // |det B_R| below this holds the previous command (§3.4)
+  Vec2 u_init = Vec2::Zero();  // command assumed in force before the first step (§13.1)
+  double det_epsilon = 1e-9;   // |det B_R| below this holds the previous command (§3.4)
   // Known delay: pieces have the lengths of the known q (the paper's assumption). Null: the
   // current round trip is held for the commands in flight (measured and constant delay).
   std::shared_ptr<const KnownDelay> known_delay;
@@ -55,7 +55,7 @@ struct ControllerStep {
   double q_end = 0.0;  // q(t_k): the end of the prediction horizon
   double qdot = 1.0;
   long j0 = 0;
-  bool held = false;   // B_R was near-singular and the previous command was kept
+  bool held = false;  // B_R was near-singular and the previous command was kept
 };
 
 class AdaptivePredictiveController {

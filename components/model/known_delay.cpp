@@ -36,7 +36,10 @@ double KnownDelay::arrival(const DelayProfile& tau, double s) {
   for (int i = 0; i < 50; ++i) {
     const double g = a - tau.value(a) - s;
     if (std::abs(g) < 1e-13) return a;
-    if (g < 0.0) lo = a; else hi = a;
+    if (g < 0.0)
+      lo = a;
+    else
+      hi = a;
     const double dg = 1.0 - tau.rate(a);
     double next = dg > 1e-6 ? a - g / dg : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);

@@ -4,9 +4,15 @@
 
 namespace tether::model {
 
-Mat7 expm(const Mat7& M) { return M.exp(); }
-Mat6x6 expm(const Mat6x6& M) { return M.exp(); }
-Mat2 expm(const Mat2& M) { return M.exp(); }
+Mat7 expm(const Mat7& M) {
+  return M.exp();
+}
+Mat6x6 expm(const Mat6x6& M) {
+  return M.exp();
+}
+Mat2 expm(const Mat2& M) {
+  return M.exp();
+}
 
 Mat7 piece_transition(const Mat6& A, const Vec6& c, double dt) {
   if (dt == 0.0) return Mat7::Identity();

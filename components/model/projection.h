@@ -8,8 +8,7 @@
 
 namespace tether::model {
 
-inline Theta project_step(const Theta& theta, const Theta& step, const Theta& lo,
-                          const Theta& hi) {
+inline Theta project_step(const Theta& theta, const Theta& step, const Theta& lo, const Theta& hi) {
   return (theta + step).cwiseMax(lo).cwiseMin(hi);
 }
 

@@ -71,7 +71,9 @@ void TwoStackWindowProduct::apply(Mat72& Z) const {
 DirectWindowProduct::DirectWindowProduct(std::size_t capacity)
     : WindowProduct(capacity), factor_(capacity) {}
 
-void DirectWindowProduct::clear() { size_ = 0; }
+void DirectWindowProduct::clear() {
+  size_ = 0;
+}
 
 void DirectWindowProduct::push(long j, const Mat7& F) {
   check_push(j);

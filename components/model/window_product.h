@@ -60,8 +60,8 @@ class TwoStackWindowProduct final : public WindowProduct {
  private:
   void flip();  // moves the back stack to the front, computing suffix products
 
-  std::vector<Mat7> factor_;  // F_j by slot
-  std::vector<Mat7> suffix_;  // for front slots: F_mid ... F_j
+  std::vector<Mat7> factor_;      // F_j by slot
+  std::vector<Mat7> suffix_;      // for front slots: F_mid ... F_j
   Mat7 back_ = Mat7::Identity();  // F_hi ... F_{mid+1}
   long mid_ = -1;  // last index of the front stack; front = [lo, mid], back = [mid+1, hi]
 };

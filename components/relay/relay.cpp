@@ -29,7 +29,9 @@ const model::DelayProfile& Relay::profile(RelayChannel ch) const {
   }
 }
 
-double Relay::imposed(RelayChannel ch, double t) const { return profile(ch).value(t); }
+double Relay::imposed(RelayChannel ch, double t) const {
+  return profile(ch).value(t);
+}
 
 void Relay::hold(RelayChannel ch, Held h) {
   const std::size_t i = index(ch);
@@ -89,8 +91,7 @@ std::size_t Relay::collect_due(RelayChannel ch, double now) {
     }
   }
   for (std::size_t k = 0; k < n_due; ++k) {
-    last_[i] = {due_[k].seq, ch, due_[k].ingress, due_[k].egress,
-                due_[k].egress - due_[k].ingress};
+    last_[i] = {due_[k].seq, ch, due_[k].ingress, due_[k].egress, due_[k].egress - due_[k].ingress};
   }
   forwarded_[i] += n_due;
   return n_due;

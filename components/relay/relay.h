@@ -33,8 +33,7 @@ class Relay {
 
   // Egress: everything due by now, in arrival order. Returns how many were written to out
   // (at most cap; the oldest due are dropped first if more were due, and counted).
-  std::size_t release_commands(RelayChannel ch, double now, DeliveredCommand* out,
-                               std::size_t cap);
+  std::size_t release_commands(RelayChannel ch, double now, DeliveredCommand* out, std::size_t cap);
   // The newest due state on a measurement channel; false when none became due.
   bool release_state(RelayChannel ch, double now, DeviceSample& out);
 

@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "common/device_params.h"
 #include "controller/controller.h"
 #include "environment/environment.h"
-#include "common/device_params.h"
 #include "operator/operator.h"
 #include "relay/relay.h"
 

@@ -53,8 +53,8 @@ ProfilePtr parse_delay(const MapReader& parent, const std::string& key, const fs
     c.finish();
     if (!(period > 0.0)) c.fail("period", "must be > 0 (got " + to_text(period) + ")");
     if (std::abs(amplitude) > mean) {
-      c.fail("amplitude", "must not exceed mean, or the delay goes negative (got " +
-                              to_text(amplitude) + ")");
+      c.fail("amplitude",
+             "must not exceed mean, or the delay goes negative (got " + to_text(amplitude) + ")");
     }
     out = std::make_shared<model::CosineDelay>(mean, amplitude, period, phase);
   } else if (spec.has("expression")) {
@@ -144,8 +144,8 @@ void check_profile(const MapReader& where, const std::string& key, const DelayPr
     where.fail(key, "delay goes negative or is undefined (min " + to_text(e.min_value) + " s)");
   }
   if (need_causal && !(e.max_rate < 1.0)) {
-    where.fail(key, "known profile has dd/dt = " + to_text(e.max_rate) + " >= 1 at t = " +
-                        to_text(e.t_at_max_rate) +
+    where.fail(key, "known profile has dd/dt = " + to_text(e.max_rate) +
+                        " >= 1 at t = " + to_text(e.t_at_max_rate) +
                         " s; the paper's controller needs dd/dt < 1 (16)");
   }
 }
@@ -222,7 +222,8 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
       if (!w[i].IsSequence() || w[i].size() != 2) src.fail(w[i], k, "must be [from, to]");
       const double a = as_number(src, w[i][0], k);
       const double b = as_number(src, w[i][1], k);
-      if (!(b > a)) src.fail(w[i], k, "needs from < to (got [" + to_text(a) + ", " + to_text(b) + "])");
+      if (!(b > a))
+        src.fail(w[i], k, "needs from < to (got [" + to_text(a) + ", " + to_text(b) + "])");
       d.steady_windows.emplace_back(a, b);
     }
   }
@@ -242,7 +243,8 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
     if (!knots.IsSequence()) src.fail(knots, m.key_path("intent"), "must be a list of [t, force]");
     for (std::size_t i = 0; i < knots.size(); ++i) {
       const std::string k = m.key_path("intent") + "[" + std::to_string(i) + "]";
-      if (!knots[i].IsSequence() || knots[i].size() != 2) src.fail(knots[i], k, "must be [t, force]");
+      if (!knots[i].IsSequence() || knots[i].size() != 2)
+        src.fail(knots[i], k, "must be [t, force]");
       d.operator_params.intent.push_back(
           {as_number(src, knots[i][0], k), as_number(src, knots[i][1], k)});
     }
@@ -276,15 +278,15 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
   d.relay.tau1 = split.tau1;
   d.relay.tau2 = split.tau2;
   d.relay_description = split.description;
-  check_profile(relay, relay.has("round_trip") ? "round_trip" : "tau1", *split.tau1,
-                d.duration_s, d.period_s, false);
-  check_profile(relay, relay.has("round_trip") ? "round_trip" : "tau2", *split.tau2,
-                d.duration_s, d.period_s, false);
+  check_profile(relay, relay.has("round_trip") ? "round_trip" : "tau1", *split.tau1, d.duration_s,
+                d.period_s, false);
+  check_profile(relay, relay.has("round_trip") ? "round_trip" : "tau2", *split.tau2, d.duration_s,
+                d.period_s, false);
   const double max_rt =
       model::sample_extremes(*split.tau1, 0.0, d.duration_s, d.period_s).max_value +
       model::sample_extremes(*split.tau2, 0.0, d.duration_s, d.period_s).max_value;
-  d.relay.capacity = std::max<std::size_t>(
-      64, static_cast<std::size_t>(std::ceil(max_rt / d.period_s)) * 2 + 64);
+  d.relay.capacity =
+      std::max<std::size_t>(64, static_cast<std::size_t>(std::ceil(max_rt / d.period_s)) * 2 + 64);
   validate_at(relay, d.relay);
 
   {
@@ -347,7 +349,8 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
     }
     // The ring of commands in flight must cover the longest round trip, with headroom for
     // the base latency the relay cannot shape away.
-    c.max_round_trip_s = m.number_or("max_round_trip_s", std::max(max_rt, c.constant_delay_s) + 0.05);
+    c.max_round_trip_s =
+        m.number_or("max_round_trip_s", std::max(max_rt, c.constant_delay_s) + 0.05);
     if (m.has("initial_command")) {
       const std::vector<double> u = m.numbers("initial_command", 2);
       c.u_init << u[0], u[1];

@@ -106,16 +106,15 @@ SimResult LockstepExecutor::run(const std::function<void(const RecordRow&)>& sin
     const double umax = d_.divergence.max_command_n;
     const bool finite = std::isfinite(ms.x) && std::isfinite(ss.x) && std::isfinite(truth.x()) &&
                         std::isfinite(out.command.f_cm) && std::isfinite(out.command.f_cs);
-    if (!finite || std::abs(ms.x) > xmax || std::abs(ss.x) > xmax ||
-        std::abs(truth.x()) > xmax || std::abs(out.command.f_cm) > umax ||
-        std::abs(out.command.f_cs) > umax) {
+    if (!finite || std::abs(ms.x) > xmax || std::abs(ss.x) > xmax || std::abs(truth.x()) > xmax ||
+        std::abs(out.command.f_cm) > umax || std::abs(out.command.f_cs) > umax) {
       res.diverged = true;
       res.diverged_at_s = t;
-      res.divergence_reason = !finite ? "non-finite state or command"
-                              : (std::abs(out.command.f_cm) > umax ||
-                                 std::abs(out.command.f_cs) > umax)
-                                  ? "|u| > " + std::to_string(umax) + " N"
-                                  : "|x| > " + std::to_string(xmax) + " m";
+      res.divergence_reason =
+          !finite ? "non-finite state or command"
+          : (std::abs(out.command.f_cm) > umax || std::abs(out.command.f_cs) > umax)
+              ? "|u| > " + std::to_string(umax) + " N"
+              : "|x| > " + std::to_string(xmax) + " m";
       break;
     }
     op_sample = op.step(t);

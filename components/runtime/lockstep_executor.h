@@ -21,11 +21,11 @@ struct SimResult {
   std::string divergence_reason;
   TrackingMetrics metrics;
   std::uint64_t ticks = 0;
-  std::uint64_t controller_held = 0;       // ticks with no new measurement
-  std::uint64_t stamp_non_monotonic = 0;   // m_k clamps
+  std::uint64_t controller_held = 0;      // ticks with no new measurement
+  std::uint64_t stamp_non_monotonic = 0;  // m_k clamps
   std::uint64_t stamp_from_future = 0;
-  std::uint64_t rejected_out_of_order = 0; // commands devices refused
-  std::uint64_t singular_input_holds = 0;  // |det B_R| too small
+  std::uint64_t rejected_out_of_order = 0;  // commands devices refused
+  std::uint64_t singular_input_holds = 0;   // |det B_R| too small
   std::uint64_t relay_overflows = 0;
 };
 

@@ -26,9 +26,9 @@ class RmsMax {
 };
 
 struct TrackingMetrics {
-  RmsMax xm_minus_xs;       // x_m - alpha_p x_s
-  RmsMax xm_minus_xt;       // x_m - x_t
-  RmsMax fh_minus_fe;       // f_h - alpha_f f_e while in contact
+  RmsMax xm_minus_xs;         // x_m - alpha_p x_s
+  RmsMax xm_minus_xt;         // x_m - x_t
+  RmsMax fh_minus_fe;         // f_h - alpha_f f_e while in contact
   RmsMax fh_minus_fe_steady;  // the same over the steady-contact windows
   RmsMax delay_model_error;   // measured m - the model's prediction of it
   double first_contact_s = -1.0;

@@ -30,10 +30,10 @@ void Recorder::write(const RecordRow& r) {
                "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
                "%.10g,%.10g,%.10g,%d\n",
                r.t, r.master.x, r.master.v, r.slave.x, r.slave.v, r.xt, r.vt, r.master.force,
-               r.slave.force, r.fh_star, r.command.f_cm, r.command.f_cs, tm.d, tm.m, tm.q,
-               tm.qdot, tm.dd_dt, tm.margin, tm.model_error, r.tau1, r.tau2, tm.theta(0),
-               tm.theta(1), tm.theta(2), tm.theta(3), tm.theta(4), tm.theta(5), tm.theta(6),
-               tm.y(0), tm.y(1), tm.active ? 1 : 0);
+               r.slave.force, r.fh_star, r.command.f_cm, r.command.f_cs, tm.d, tm.m, tm.q, tm.qdot,
+               tm.dd_dt, tm.margin, tm.model_error, r.tau1, r.tau2, tm.theta(0), tm.theta(1),
+               tm.theta(2), tm.theta(3), tm.theta(4), tm.theta(5), tm.theta(6), tm.y(0), tm.y(1),
+               tm.active ? 1 : 0);
 }
 
 void Recorder::close() {

@@ -18,8 +18,8 @@ RunFolder::RunFolder(std::string final_path) : final_(std::move(final_path)) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error(parent.string() + ": cannot create (" + ec.message() + ")");
-  staging_ = (parent / ("." + f.filename().string() + ".partial-" + std::to_string(getpid())))
-                 .string();
+  staging_ =
+      (parent / ("." + f.filename().string() + ".partial-" + std::to_string(getpid()))).string();
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec)) {
     throw std::runtime_error(staging_ + ": cannot create (" + ec.message() + ")");
@@ -40,7 +40,8 @@ std::string RunFolder::file(const std::string& name) const {
 void RunFolder::commit() {
   std::error_code ec;
   fs::rename(staging_, final_, ec);
-  if (ec) throw std::runtime_error(final_ + ": cannot move run folder into place (" + ec.message() + ")");
+  if (ec)
+    throw std::runtime_error(final_ + ": cannot move run folder into place (" + ec.message() + ")");
   committed_ = true;
 }
 

@@ -28,7 +28,9 @@ std::string MapReader::key_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-bool MapReader::has(const std::string& key) const { return node_[key].IsDefined(); }
+bool MapReader::has(const std::string& key) const {
+  return node_[key].IsDefined();
+}
 
 void MapReader::fail(const std::string& key, const std::string& message) const {
   const YAML::Node n = has(key) ? node_[key] : node_;

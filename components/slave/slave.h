@@ -4,8 +4,8 @@
 #pragma once
 
 #include "common/device_integrator.h"
-#include "common/samples.h"
 #include "common/device_params.h"
+#include "common/samples.h"
 
 namespace tether {
 

@@ -66,15 +66,18 @@ class SimCli : public ::testing::Test {
   int line_of(const std::string& path, const std::string& needle) {
     const std::string text = read(path);
     const auto at = text.find(needle);
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    return 1 +
+           static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
   }
   void expect_rejected(const std::string& file, const std::string& expected_fragment) {
     const std::string out = (dir_ / "run").string();
     const Result r = run("sim " + file + " --out " + out);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(expected_fragment), std::string::npos)
-        << "expected '" << expected_fragment << "' in:\n" << r.output;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one error line:\n" << r.output;
+        << "expected '" << expected_fragment << "' in:\n"
+        << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one error line:\n"
+                                                                     << r.output;
     EXPECT_FALSE(fs::exists(out));
     for (const auto& e : fs::directory_iterator(dir_)) {
       EXPECT_EQ(e.path().filename().string().find(".run.partial"), std::string::npos);
@@ -87,7 +90,8 @@ class SimCli : public ::testing::Test {
 
 TEST_F(SimCli, UnknownKeyIsNamedWithItsLine) {
   const std::string f = variant("  lambda: 10\n", "  lambda: 10\n  lamda: 12\n");
-  expect_rejected(f, f + ":" + std::to_string(line_of(f, "lamda")) + ": controller.lamda: unknown key");
+  expect_rejected(
+      f, f + ":" + std::to_string(line_of(f, "lamda")) + ": controller.lamda: unknown key");
 }
 
 TEST_F(SimCli, WrongTypeIsNamedWithItsLine) {
@@ -98,8 +102,8 @@ TEST_F(SimCli, WrongTypeIsNamedWithItsLine) {
 
 TEST_F(SimCli, NegativeMassIsRejected) {
   const std::string f = variant("master: {mass: 1,", "master: {mass: -1,");
-  expect_rejected(f, f + ":" + std::to_string(line_of(f, "master:")) +
-                         ": master.mass: must be > 0 (got -1)");
+  expect_rejected(
+      f, f + ":" + std::to_string(line_of(f, "master:")) + ": master.mass: must be > 0 (got -1)");
 }
 
 TEST_F(SimCli, MissingTraceFileIsNamed) {
@@ -134,7 +138,8 @@ TEST_F(SimCli, BadOverrideIsNamedAsTheSetOption) {
   const std::string out = (dir_ / "run").string();
   const Result r = run("sim " + f + " --out " + out + " --set master.mass=-2");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--set master.mass: master.mass: must be > 0 (got -2)"), std::string::npos)
+  EXPECT_NE(r.output.find("--set master.mass: master.mass: must be > 0 (got -2)"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
@@ -154,18 +159,18 @@ TEST_F(SimCli, GoodRunWritesACompleteRunFolder) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("run folder: " + out), std::string::npos);
   const std::string summary = read(out + "/summary.json");
-  for (const char* key : {"\"deployment\": \"paper\"", "\"mode\": \"sim\"", "\"duration_s\": 3",
-                          "\"wall_time_s\"", "\"diverged\": false", "\"diverged_at_s\": null",
-                          "\"rms_xm_minus_xs_m\"", "\"max_xm_minus_xs_m\"", "\"rms_xm_minus_xt_m\"",
-                          "\"max_xm_minus_xt_m\"", "\"rms_fh_minus_fe_contact_n\"",
-                          "\"max_fh_minus_fe_contact_n\""}) {
+  for (const char* key :
+       {"\"deployment\": \"paper\"", "\"mode\": \"sim\"", "\"duration_s\": 3", "\"wall_time_s\"",
+        "\"diverged\": false", "\"diverged_at_s\": null", "\"rms_xm_minus_xs_m\"",
+        "\"max_xm_minus_xs_m\"", "\"rms_xm_minus_xt_m\"", "\"max_xm_minus_xt_m\"",
+        "\"rms_fh_minus_fe_contact_n\"", "\"max_fh_minus_fe_contact_n\""}) {
     EXPECT_NE(summary.find(key), std::string::npos) << key << " missing in\n" << summary;
   }
   std::ifstream rec(out + "/recording.csv");
   std::string header;
   std::getline(rec, header);
-  for (const char* col : {"t", "x_m", "v_m", "x_s", "v_s", "x_t", "f_h", "f_e", "f_cm", "f_cs",
-                          "d", "m", "q", "dq_dt", "theta1", "theta7", "y1", "y2"}) {
+  for (const char* col : {"t", "x_m", "v_m", "x_s", "v_s", "x_t", "f_h", "f_e", "f_cm", "f_cs", "d",
+                          "m", "q", "dq_dt", "theta1", "theta7", "y1", "y2"}) {
     EXPECT_NE(("," + header + ",").find(std::string(",") + col + ","), std::string::npos) << col;
   }
   long rows = 0;

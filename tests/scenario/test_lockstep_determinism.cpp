@@ -17,12 +17,34 @@ std::vector<runtime::RecordRow> record(const runtime::Deployment& d) {
 }
 
 bool bit_identical(const runtime::RecordRow& a, const runtime::RecordRow& b) {
-  const double va[] = {a.t, a.master.x, a.master.v, a.master.force, a.slave.x, a.slave.v,
-                       a.slave.force, a.xt, a.command.f_cm, a.command.f_cs, a.telemetry.m,
-                       a.telemetry.q, a.telemetry.theta(4), a.telemetry.y(0)};
-  const double vb[] = {b.t, b.master.x, b.master.v, b.master.force, b.slave.x, b.slave.v,
-                       b.slave.force, b.xt, b.command.f_cm, b.command.f_cs, b.telemetry.m,
-                       b.telemetry.q, b.telemetry.theta(4), b.telemetry.y(0)};
+  const double va[] = {a.t,
+                       a.master.x,
+                       a.master.v,
+                       a.master.force,
+                       a.slave.x,
+                       a.slave.v,
+                       a.slave.force,
+                       a.xt,
+                       a.command.f_cm,
+                       a.command.f_cs,
+                       a.telemetry.m,
+                       a.telemetry.q,
+                       a.telemetry.theta(4),
+                       a.telemetry.y(0)};
+  const double vb[] = {b.t,
+                       b.master.x,
+                       b.master.v,
+                       b.master.force,
+                       b.slave.x,
+                       b.slave.v,
+                       b.slave.force,
+                       b.xt,
+                       b.command.f_cm,
+                       b.command.f_cs,
+                       b.telemetry.m,
+                       b.telemetry.q,
+                       b.telemetry.theta(4),
+                       b.telemetry.y(0)};
   return std::memcmp(va, vb, sizeof va) == 0;
 }
 

@@ -32,8 +32,8 @@ TEST(PaperScenario, VariableDelayControllerStaysBoundedAndTracks) {
 class ConstantDelayController : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ConstantDelayController, DivergesWithinTenSecondsUnderTheVariableDelay) {
-  const runtime::Deployment d = runtime::load_deployment(
-      test::source_path(std::string("deployment/") + GetParam()), {});
+  const runtime::Deployment d =
+      runtime::load_deployment(test::source_path(std::string("deployment/") + GetParam()), {});
   const runtime::SimResult r = simulate(d);
   ASSERT_TRUE(r.diverged);
   ASSERT_TRUE(r.diverged_at_s.has_value());
@@ -48,9 +48,9 @@ INSTANTIATE_TEST_SUITE_P(PaperFigs4To6, ConstantDelayController,
 
 TEST(PaperScenario, ConstantDelayControllerIsFineWhenTheDelayIsConstant) {
   // §11: [1] in its design case (true d = d0 = 0.1 s) stays bounded.
-  const runtime::Deployment d = runtime::load_deployment(
-      test::source_path("deployment/paper-constant-delay-100ms.yaml"),
-      {"relay={round_trip: {constant: 0.1}, split: 0.5}"});
+  const runtime::Deployment d =
+      runtime::load_deployment(test::source_path("deployment/paper-constant-delay-100ms.yaml"),
+                               {"relay={round_trip: {constant: 0.1}, split: 0.5}"});
   const runtime::SimResult r = simulate(d);
   EXPECT_FALSE(r.diverged) << "diverged at " << r.diverged_at_s.value_or(-1);
 }

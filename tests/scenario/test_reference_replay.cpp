@@ -89,7 +89,9 @@ TEST(ReferenceReplay, ThetaOutputsAndCommandsAgreeWithReferenceToOnePpm) {
     model::Vec6 X;
     for (int i = 0; i < 6; ++i) X(i) = rows[k].at(cX + static_cast<std::size_t>(i));
     const model::ControllerStep& s = core.step(static_cast<long>(k), X, rows[k].at(cm));
-    for (int i = 0; i < 7; ++i) checks[static_cast<std::size_t>(i)].add(s.theta(i), rows[k].at(cols[static_cast<std::size_t>(i)]));
+    for (int i = 0; i < 7; ++i)
+      checks[static_cast<std::size_t>(i)].add(s.theta(i),
+                                              rows[k].at(cols[static_cast<std::size_t>(i)]));
     checks[7].add(s.y(0), rows[k].at(cols[7]));
     checks[8].add(s.y(1), rows[k].at(cols[8]));
     checks[9].add(s.u(0), rows[k].at(cols[9]));

@@ -12,7 +12,9 @@ namespace {
 constexpr double kTs = 1e-3;
 
 // An echo for a sample taken at p under a command sent at sent and applied at applied.
-CommandEcho echo(double p, double sent, double applied) { return {p, sent, applied}; }
+CommandEcho echo(double p, double sent, double applied) {
+  return {p, sent, applied};
+}
 
 TEST(RoundTripEstimator, SubSampleStampGivesSendTimePlusTimeSinceTheCommandStartedActing) {
   RoundTripEstimator est(kTs, StampResolution::kSubSample);

@@ -10,8 +10,12 @@
 namespace tether::model {
 namespace {
 
-double d(double t) { return 0.1 - 0.1 * std::cos(M_PI * t / 10.0); }
-double ddot(double t) { return 0.01 * M_PI * std::sin(M_PI * t / 10.0); }
+double d(double t) {
+  return 0.1 - 0.1 * std::cos(M_PI * t / 10.0);
+}
+double ddot(double t) {
+  return 0.01 * M_PI * std::sin(M_PI * t / 10.0);
+}
 
 KnownDelay paper_split() {
   auto rt = std::make_shared<CosineDelay>(0.1, 0.1, 20.0, 0.0);

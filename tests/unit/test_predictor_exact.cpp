@@ -15,7 +15,7 @@ TEST(Predictor, IsExactWithTrueParametersAndAllDelayOnTheCommandPath) {
   const runtime::Deployment d = test::paper_deployment({
       "duration_s=4",
       "relay={tau1: {constant: 0.05}, tau2: {constant: 0.0}}",
-      "operator.intent=[[0, -0.3]]",  // constant f_h*: θ is truly constant
+      "operator.intent=[[0, -0.3]]",     // constant f_h*: θ is truly constant
       "master.initial_position=-0.045",  // a 5 mm master-slave offset for the loop to remove
       "controller.gamma=[0, 0, 0, 0, 0, 0, 0]",
       // True free-space θ for Table I: K1/M1, D1/M1, 1/M1, fh*/M1, K2/M2, D2/M2, 1/M2.
@@ -24,7 +24,8 @@ TEST(Predictor, IsExactWithTrueParametersAndAllDelayOnTheCommandPath) {
   });
   std::vector<ControllerTelemetry> tm;
   runtime::LockstepExecutor exec(d);
-  const runtime::SimResult r = exec.run([&](const runtime::RecordRow& row) { tm.push_back(row.telemetry); });
+  const runtime::SimResult r =
+      exec.run([&](const runtime::RecordRow& row) { tm.push_back(row.telemetry); });
   ASSERT_FALSE(r.diverged);
   double worst_x14 = 0.0, worst_x56 = 0.0, motion = 0.0;
   for (std::size_t k = 0; k + kDelayTicks < tm.size(); ++k) {

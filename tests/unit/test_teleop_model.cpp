@@ -40,10 +40,12 @@ Vec6 physical_derivative(const Physical& p, const Vec6& X, const Vec2& u) {
   const double fcs = u(0), fcm = u(1);
   const double M1 = k.master.mass + un.arm.mass;
   const double am = (fcm + un.fh_star - (k.master.damping + un.arm.damping) * vm -
-                     (k.master.stiffness + un.arm.stiffness) * xm) / M1;
+                     (k.master.stiffness + un.arm.stiffness) * xm) /
+                    M1;
   const double M2 = k.slave.mass + un.environment.mass;
   const double as = (fcs - (k.slave.damping + un.environment.damping) * vs -
-                     (k.slave.stiffness + un.environment.stiffness) * xs) / M2;
+                     (k.slave.stiffness + un.environment.stiffness) * xs) /
+                    M2;
   const double fh = un.fh_star - (un.arm.mass * am + un.arm.damping * vm + un.arm.stiffness * xm);
   const double fe =
       un.environment.mass * as + un.environment.damping * vs + un.environment.stiffness * xs;
@@ -67,7 +69,8 @@ TEST(TeleopModel, MatricesReproduceThePhysicalEquationsForRandomParameters) {
     const Vec2 u = Vec2::NullaryExpr([&] { return n(rng); });
     const Vec6 expected = physical_derivative(p, X, u);
     const Vec6 got = A * X + B * u + b;
-    EXPECT_LE((got - expected).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + expected.cwiseAbs().maxCoeff()))
+    EXPECT_LE((got - expected).cwiseAbs().maxCoeff(),
+              1e-10 * (1.0 + expected.cwiseAbs().maxCoeff()))
         << "trial " << trial;
   }
 }

@@ -1,7 +1,7 @@
 // tether: the command line of the framework. Subcommands live in their own files.
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "sim_command.h"
 
@@ -14,13 +14,15 @@ int main(int argc, char** argv) {
 
   tether::cli::SimOptions sim;
   CLI::App* sim_cmd = app.add_subcommand(
-      "sim", "Run a deployment in the lockstep simulator (all components in one process, "
-             "simulated time) and write a run folder");
+      "sim",
+      "Run a deployment in the lockstep simulator (all components in one process, "
+      "simulated time) and write a run folder");
   sim_cmd->add_option("FILE", sim.deployment, "Deployment YAML file")->required();
   sim_cmd->add_option("--out", sim.out, "Run folder to write (default runs/<deployment>-<UTC>)");
-  sim_cmd->add_option("--set", sim.overrides,
-                      "Override a deployment key by its dotted path, e.g. "
-                      "--set controller.lambda=20 (validated like the file)")
+  sim_cmd
+      ->add_option("--set", sim.overrides,
+                   "Override a deployment key by its dotted path, e.g. "
+                   "--set controller.lambda=20 (validated like the file)")
       ->type_name("KEY=VALUE");
   sim_cmd->add_flag("--quiet", sim.quiet, "Print only the run folder's path");
 

@@ -40,7 +40,8 @@ int run_sim(const SimOptions& o) {
     runtime::Recorder rec(folder.file("recording.csv"));
     const auto start = std::chrono::steady_clock::now();
     runtime::LockstepExecutor exec(d);
-    const runtime::SimResult r = exec.run([&rec](const runtime::RecordRow& row) { rec.write(row); });
+    const runtime::SimResult r =
+        exec.run([&rec](const runtime::RecordRow& row) { rec.write(row); });
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rec.close();
