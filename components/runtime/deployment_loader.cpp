@@ -37,7 +37,7 @@ ProfilePtr parse_delay(const MapReader& parent, const std::string& key, const fs
   int n = 0;
   for (const auto& k : kinds) n += spec.has(k) ? 1 : 0;
   if (n != 1) {
-    spec.fail(key.empty() ? "" : "", "needs exactly one of constant, cosine, expression, trace");
+    spec.fail("", "needs exactly one of constant, cosine, expression, trace");
   }
   ProfilePtr out;
   if (spec.has("constant")) {

@@ -19,12 +19,13 @@ void Source::fail(const YAML::Node& node, const std::string& key,
   throw DeploymentError(os.str());
 }
 
-MapReader::MapReader(const Source& src, YAML::Node node, std::string path)
-    : src_(src), node_(std::move(node)), path_(std::move(path)) {
+MapReader::MapReader(const Source& src, const YAML::Node& node, std::string path)
+    : src_(src), node_(node), path_(std::move(path)) {
   if (!node_.IsMap()) src_.fail(node_, path_.empty() ? "(top level)" : path_, "must be a mapping");
 }
 
 std::string MapReader::key_path(const std::string& key) const {
+  if (key.empty()) return path_;  // the mapping itself
   return path_.empty() ? key : path_ + "." + key;
 }
 
@@ -33,7 +34,7 @@ bool MapReader::has(const std::string& key) const {
 }
 
 void MapReader::fail(const std::string& key, const std::string& message) const {
-  const YAML::Node n = has(key) ? node_[key] : node_;
+  const YAML::Node n = !key.empty() && has(key) ? node_[key] : node_;
   src_.fail(n, key_path(key), message);
 }
 
@@ -105,7 +106,7 @@ MapReader MapReader::map(const std::string& key) const {
 
 std::string MapReader::choice(const std::string& key, const std::vector<std::string>& choices,
                               const std::string& fallback) const {
-  const std::string v = text_or(key, fallback);
+  std::string v = text_or(key, fallback);
   for (const std::string& c : choices) {
     if (v == c) return v;
   }

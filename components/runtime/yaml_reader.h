@@ -28,7 +28,7 @@ struct Source {
 
 class MapReader {
  public:
-  MapReader(const Source& src, YAML::Node node, std::string path);
+  MapReader(const Source& src, const YAML::Node& node, std::string path);
 
   bool has(const std::string& key) const;
   YAML::Node node(const std::string& key) const;  // required

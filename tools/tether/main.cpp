@@ -2,10 +2,13 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
+#include <cstdio>
 
 #include "sim_command.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   auto sim_log = spdlog::stderr_color_mt("sim");
   sim_log->set_pattern("[%n] %l: %v");
 
@@ -29,4 +32,16 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (sim_cmd->parsed()) return tether::cli::run_sim(sim);
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    // Subcommands report their own errors; this is the last line of defence, not a path.
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
 }
