@@ -1,7 +1,16 @@
 // Cost of one adaptive-controller step at a constant round trip d, for the two-stack window
 // product (O(1) amortised, with a periodic O(window) flip) and the direct one (O(window) every
-// step). The standard time is the mean per step; the per-step percentiles are counters because
-// a mean hides the flips, and the flips are what a real-time deadline has to absorb.
+// step). The standard time is the mean per step (manual time: the step alone, plus one clock
+// read, ~30 ns here); the per-step percentiles are counters because a mean hides the flips,
+// and the flips are what a real-time deadline has to absorb.
+//
+// Why the states come from a small closed loop and not from open-loop sinusoids: a step's
+// cost depends on its data, because Eigen's matrix exponential squares once per doubling of
+// the norm of [A c] Ts, and c carries the command. Fed a trajectory that ignores its commands,
+// the controller's prediction runs away within a second or two at d >= 100 ms (u reached 1e12
+// to 1e17 N), and each step then costs about five times a normal one. So X_k is the model
+// itself at the paper's true free-motion parameters, driven by the controller's own command
+// d late and by a slowly varying operator force. Its update is outside the timed region.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -13,75 +22,137 @@
 #include <vector>
 
 #include "model/adaptive_controller.h"
+#include "model/matrix_exp.h"
+#include "model/teleop_model.h"
+#include "model/window_product.h"
 #include "runtime/deployment_loader.h"
 
 namespace {
 
 using tether::model::AdaptivePredictiveController;
 using tether::model::ControllerCoreConfig;
+using tether::model::Mat6;
+using tether::model::Mat62;
 using tether::model::PredictorKind;
+using tether::model::Vec2;
 using tether::model::Vec6;
 
 constexpr double kPi = 3.14159265358979323846;
-// A power of two so k % kStateRing is cheap; long enough (4.096 s at 1 kHz) that the slowest
-// sinusoid is well below the controller's bandwidth.
-constexpr long kStateRing = 4096;
+// A power of two so k % kForceRing is a mask; 4.096 s at 1 kHz keeps the operator force slow
+// next to the controller's bandwidth.
+constexpr long kForceRing = 4096;
 // Bounds the per-step sample buffer (32 MiB) however many iterations the library asks for.
 constexpr benchmark::IterationCount kMaxSamples = 1 << 22;
 
-// The paper's gains and known dynamics: timing depends on them only through the window length
-// and the matrix exponentials, but realistic values keep the exponentials' scaling realistic.
-// Loaded once: YAML parsing would otherwise repeat for every run the library makes.
-const ControllerCoreConfig& paper_core() {
-  static const ControllerCoreConfig core =
-      tether::runtime::load_deployment(std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml",
-                                       {})
-          .controller.core_config();
-  return core;
-}
+// The paper's controller (gains, known dynamics, period) and, for the stand-in plant, its
+// operator arm and divergence limits. Loaded and discretised once: the library calls each
+// benchmark several times and none of this depends on d.
+struct Setup {
+  ControllerCoreConfig core;
+  // X_{k+1} = Ad X_k + Gu u_{k-D} + forcing[k mod ring]: zero-order hold of X' = A X + B u + b.
+  Mat6 Ad = Mat6::Zero();
+  Mat62 Gu = Mat62::Zero();
+  std::vector<Vec6> forcing;
+  Vec6 x0 = Vec6::Zero();
+  double max_state = 1.0;  // beyond these the loop is restarted, never timed
+  double max_command = 1e4;
+};
 
-// Precomputed so the timed loop does no trig. Each position state gets a sinusoid with a whole
-// number of cycles over the ring (no jump at the wrap) and its velocity partner the exact
-// derivative, so the observer sees a consistent, slowly varying trajectory. Amplitudes stay in
-// 1e-3..1e-2 like the paper's motions near x = -0.05 m.
-std::vector<Vec6> make_states(double period_s) {
-  const double span_s = static_cast<double>(kStateRing) * period_s;
-  const double amplitude[3] = {5e-3, 2e-3, 1e-3};  // x_s, alpha_p x_s - x_m, x_m - x_t
-  const double offset[3] = {-0.05, 0.0, 0.0};
-  const double phase[3] = {0.0, 0.7, 1.9};
-  std::vector<Vec6> states(kStateRing);
-  for (long i = 0; i < kStateRing; ++i) {
-    const double t = static_cast<double>(i) * period_s;
-    for (int p = 0; p < 3; ++p) {
-      const double w = 2.0 * kPi * static_cast<double>(p + 1) / span_s;
-      states[static_cast<std::size_t>(i)](2 * p) =
-          offset[p] + amplitude[p] * std::sin(w * t + phase[p]);
-      states[static_cast<std::size_t>(i)](2 * p + 1) =
-          amplitude[p] * w * std::cos(w * t + phase[p]);
+Setup make_setup() {
+  namespace m = tether::model;
+  const tether::runtime::Deployment d = tether::runtime::load_deployment(
+      std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml", {});
+  Setup s;
+  s.core = d.controller.core_config();
+  s.max_state = d.divergence.max_position_m;
+  s.max_command = d.divergence.max_command_n;
+  const double Ts = s.core.period_s;
+  const m::TeleopModel model(s.core.known);
+  // Free motion: contact would switch the true parameters, and the steady case is what a
+  // per-step figure should describe.
+  m::UnknownDynamics unknown;
+  unknown.arm = d.operator_params.arm;
+  unknown.environment = m::Impedance{0.0, 0.0, 0.0};
+  s.forcing.resize(kForceRing);
+  for (long i = 0; i < kForceRing; ++i) {
+    // f_h* sweeps the paper's free-motion range, -0.30 .. -0.04 N, once per ring.
+    unknown.fh_star = -0.17 + 0.13 * std::sin(2.0 * kPi * static_cast<double>(i) /
+                                              static_cast<double>(kForceRing));
+    Mat6 A;
+    Mat62 B;
+    Vec6 b;
+    model.build(m::true_theta(s.core.known, unknown), A, B, b);
+    // piece_transition's last column is the forced response over Ts to a constant input.
+    s.forcing[static_cast<std::size_t>(i)] = m::piece_transition(A, b, Ts).topRightCorner<6, 1>();
+    if (i == 0) {
+      s.Ad = m::piece_transition(A, Vec6::Zero(), Ts).topLeftCorner<6, 6>();
+      for (int c = 0; c < 2; ++c) {
+        s.Gu.col(c) = m::piece_transition(A, B.col(c), Ts).topRightCorner<6, 1>();
+      }
     }
   }
-  return states;
+  // Both devices at the paper's initial -0.05 m, at rest and aligned.
+  s.x0 = m::to_state(s.core.known.alpha_p, d.master.initial_position, 0.0, d.slave.initial_position,
+                     0.0, d.master.initial_position, 0.0);
+  return s;
 }
 
-const Vec6& state_at(const std::vector<Vec6>& states, long k) {
-  return states[static_cast<std::size_t>(k & (kStateRing - 1))];
+const Setup& setup() {
+  static const Setup s = make_setup();
+  return s;
 }
 
-// Starts the controller at k0 and runs it until the window of commands in flight is full and
-// the two-stack product has been through at least one flip at the steady window length (the
-// first flip after start() covers the whole pre-filled ring, not the steady window). Returns
-// the next k to step.
-long start_and_warm_up(AdaptivePredictiveController& ctl, const std::vector<Vec6>& states, long k0,
-                       double delay_s, double period_s) {
-  const long in_flight = static_cast<long>(std::ceil(delay_s / period_s));
-  const long warm = 2 * in_flight + 100;
-  ctl.start(k0);
-  long k = k0;
-  for (; k < k0 + warm; ++k) {
-    ctl.step(k, state_at(states, k), static_cast<double>(k) * period_s - delay_s);
+// The controller and its stand-in plant with the command delay line of D = d / Ts steps.
+class Loop {
+ public:
+  Loop(const Setup& s, const ControllerCoreConfig& cfg, double delay_s)
+      : s_(s),
+        ctl_(cfg),
+        delay_s_(delay_s),
+        period_s_(cfg.period_s),
+        line_(static_cast<std::size_t>(std::lround(delay_s / cfg.period_s)) + 1) {}
+
+  // Starts at k0 and runs until the window of commands in flight is full, the two-stack
+  // product has flipped at its steady length (the first flip after start() spans the whole
+  // pre-filled ring) and the start transient has settled.
+  void restart(long k0) {
+    ctl_.start(k0);
+    x_ = s_.x0;
+    std::fill(line_.begin(), line_.end(), Vec2::Zero());
+    k_ = k0;
+    const long warm = 2 * static_cast<long>(line_.size()) + 2000;
+    for (long i = 0; i < warm; ++i) advance(step());
   }
-  return k;
-}
+
+  const tether::model::ControllerStep& step() {
+    return ctl_.step(k_, x_, static_cast<double>(k_) * period_s_ - delay_s_);
+  }
+
+  void advance(const tether::model::ControllerStep& out) {
+    const std::size_t n = line_.size();
+    line_[static_cast<std::size_t>(k_) % n] = out.u;
+    const Vec2& late = line_[static_cast<std::size_t>(k_ + 1) % n];  // u_{k-D}
+    x_ = s_.Ad * x_ + s_.Gu * late + s_.forcing[static_cast<std::size_t>(k_ & (kForceRing - 1))];
+    ++k_;
+  }
+
+  // False once either side leaves the deployment's divergence limits (NaN included).
+  bool plausible(const tether::model::ControllerStep& out) const {
+    return x_.cwiseAbs().maxCoeff() <= s_.max_state &&
+           out.u.cwiseAbs().maxCoeff() <= s_.max_command;
+  }
+
+  long k() const { return k_; }
+
+ private:
+  const Setup& s_;
+  AdaptivePredictiveController ctl_;
+  double delay_s_;
+  double period_s_;
+  std::vector<Vec2> line_;
+  Vec6 x_ = Vec6::Zero();
+  long k_ = 0;
+};
 
 double percentile_us(std::vector<std::int64_t>& ns, double fraction) {
   if (ns.empty()) return 0.0;
@@ -92,22 +163,21 @@ double percentile_us(std::vector<std::int64_t>& ns, double fraction) {
 
 void controller_step(benchmark::State& state, PredictorKind predictor) {
   const double delay_s = static_cast<double>(state.range(0)) * 1e-3;
-  ControllerCoreConfig cfg;
+  const Setup* s = nullptr;
   try {
-    cfg = paper_core();
+    s = &setup();
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return;
   }
+  ControllerCoreConfig cfg = s->core;
   cfg.predictor = predictor;
   cfg.known_delay = nullptr;  // hold mode: the constant round trip is held for the future
   // Margin so m_k = t_k - d is never clamped by rounding and the ring covers the window.
   cfg.max_round_trip_s = delay_s + 0.05;
-  const double Ts = cfg.period_s;
 
-  const std::vector<Vec6> states = make_states(Ts);
-  AdaptivePredictiveController ctl(cfg);
-  long k = start_and_warm_up(ctl, states, 0, delay_s, Ts);
+  Loop loop(*s, cfg, delay_s);
+  loop.restart(0);
 
   // Allocated before the loop: the timed region must not touch the heap.
   std::vector<std::int64_t> ns(
@@ -117,33 +187,37 @@ void controller_step(benchmark::State& state, PredictorKind predictor) {
   using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    const auto& out = ctl.step(k, state_at(states, k), static_cast<double>(k) * Ts - delay_s);
+    const auto& out = loop.step();
     const auto t1 = Clock::now();
     benchmark::DoNotOptimize(out.u);
-    if (n < ns.size())
-      ns[n++] = std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count();
-    ++k;
-    // X is synthetic, so nothing ties u to the plant. Should it ever stop being finite, the
-    // window would carry NaN for a whole round trip and time a path no real run takes:
-    // restart untimed instead, and say so in a counter.
-    if (!out.u.allFinite()) {
+    const auto dt = std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0);
+    // Manual time: the standard figure is the step alone, without the plant or bookkeeping.
+    state.SetIterationTime(std::chrono::duration<double>(dt).count());
+    if (n < ns.size()) ns[n++] = dt.count();
+    loop.advance(out);
+    if (!loop.plausible(out)) {
+      // Has not happened with the paper's gains; should it, a runaway would time a path no
+      // real run takes (see the top of the file), so restart untimed and say so.
       state.PauseTiming();
       ++restarts;
-      k = start_and_warm_up(ctl, states, k, delay_s, Ts);
+      loop.restart(loop.k());
       state.ResumeTiming();
     }
   }
 
   ns.resize(n);
-  // Max first: nth_element reorders the samples but keeps the set, so order does not matter.
+  // Max first: nth_element reorders the samples but keeps the set.
   const double max_us =
       ns.empty() ? 0.0 : static_cast<double>(*std::max_element(ns.begin(), ns.end())) * 1e-3;
   state.counters["p50_us"] = percentile_us(ns, 0.50);
   state.counters["p99_us"] = percentile_us(ns, 0.99);
+  // The two-stack flips once per window, every d / Ts steps: at 20-100 ms that is 1-5% of the
+  // steps and p99 is a flip step; at 1000 ms it is 0.1% and shows only at p99.9. Preemption
+  // on a loaded machine lands at p99.9 too and dominates max; BM_WindowFlip gives the flip
+  // alone.
+  state.counters["p999_us"] = percentile_us(ns, 0.999);
   state.counters["max_us"] = max_us;
-  state.counters["window"] = static_cast<double>(std::ceil(delay_s / Ts));
   state.counters["restarts"] = static_cast<double>(restarts);
-  state.counters["clamps"] = static_cast<double>(ctl.horizon_clamps());
 }
 
 void BM_ControllerStep(benchmark::State& state) {
@@ -153,8 +227,8 @@ void BM_ControllerStepDirect(benchmark::State& state) {
   controller_step(state, PredictorKind::kDirect);
 }
 
-// 0.3 s per repetition: at ~1000-step windows that is still dozens of flips per repetition,
-// and keeps ten benchmarks x five repetitions well inside the suite's minute.
+// 0.3 s of steps per repetition: at a 1000-step window the two-stack still flips over a hundred
+// times, and ten benchmarks x five repetitions stay well inside the suite's minute.
 BENCHMARK(BM_ControllerStep)
     ->Arg(0)
     ->Arg(20)
@@ -162,6 +236,7 @@ BENCHMARK(BM_ControllerStep)
     ->Arg(200)
     ->Arg(1000)
     ->Unit(benchmark::kMicrosecond)
+    ->UseManualTime()
     ->MinTime(0.3);
 BENCHMARK(BM_ControllerStepDirect)
     ->Arg(0)
@@ -170,6 +245,54 @@ BENCHMARK(BM_ControllerStepDirect)
     ->Arg(200)
     ->Arg(1000)
     ->Unit(benchmark::kMicrosecond)
+    ->UseManualTime()
     ->MinTime(0.3);
+
+// The two-stack's periodic extra cost on its own: the flip that rebuilds the suffix products
+// of a full window of d / Ts factors. The worst two-stack step is about its p50 plus this.
+// Measured apart because on a shared machine the steps' max and p99.9 are dominated by
+// preemption, while the median of many flips is not. A lower bound: here the factors were
+// just pushed and are in cache, in the controller they were pushed a round trip ago.
+void BM_WindowFlip(benchmark::State& state) {
+  namespace m = tether::model;
+  const auto window = static_cast<std::size_t>(state.range(0));  // factors: d / Ts at 1 kHz
+  const Setup* s = nullptr;
+  try {
+    s = &setup();
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  // A real factor: matrix products cost the same for any finite data, but a normal-range
+  // one rules out subnormal slow paths.
+  Mat6 A;
+  Mat62 B;
+  Vec6 b;
+  m::TeleopModel(s->core.known).build(s->core.gains.theta_init, A, B, b);
+  const m::Mat7 F = m::piece_transition(A, B * s->core.u_init + b, s->core.period_s);
+
+  m::TwoStackWindowProduct product(window + 1);
+  using Clock = std::chrono::steady_clock;
+  long j = 0;
+  for (auto _ : state) {
+    // Refilled untimed: pushes land on the back stack, so the next drop must flip all of it.
+    product.clear();
+    for (std::size_t i = 0; i < window; ++i) product.push(j++, F);
+    const auto t0 = Clock::now();
+    product.drop_before(product.lo() + 1);
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(product.product());
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+  }
+}
+
+BENCHMARK(BM_WindowFlip)
+    ->Arg(20)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(1000)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseManualTime()
+    ->MinTime(0.1);
 
 }  // namespace
