@@ -11,6 +11,9 @@ struct DeviceParams {
   double initial_position = -0.05;  // [m], at rest
   double initial_command = 0.0;     // force in force before any command arrives [N]
   double substep_s = 1e-4;          // RK4 sub-step inside the period
+  // Safe mode of the slave: a local PD holding the position where it entered [N/m, N s/m].
+  double hold_stiffness = 400.0;
+  double hold_damping = 40.0;
 
   void validate() const {
     require_positive(device.mass, "mass");

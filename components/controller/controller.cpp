@@ -124,9 +124,11 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   if (params_.delay_model == DelayModelKind::kConstant) m_k = t_k - params_.constant_delay_s;
 
   const model::KnownDynamics& kd = params_.known;
-  if (!core_.started()) {
+  if (!core_.started() || restart_pending_) {
     tool_.reset(ms.x, ms.v, ms.force, ss.force);
-    core_.start(k);
+    const model::Theta learnt = core_.last().theta;
+    core_.start(k, core_.started() ? &learnt : nullptr);
+    restart_pending_ = false;
   } else {
     tool_.step(ms.force, ss.force);
   }

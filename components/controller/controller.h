@@ -65,6 +65,10 @@ class Controller {
   // Tick k at controller time t_k = k * period.
   ControllerOutput step(long k, const ControllerInputs& in);
 
+  // Safe mode: the next active step restarts the core from the measurements of that tick,
+  // keeping θ̂, since the commands in flight no longer describe what the devices did.
+  void suspend() { restart_pending_ = true; }
+
   const model::AdaptivePredictiveController& core() const { return core_; }
   const model::RoundTripEstimator& round_trip() const { return round_trip_; }
 
@@ -78,6 +82,7 @@ class Controller {
   double last_slave_stamp_ = -1e300;
   double last_master_stamp_ = -1e300;
   ControllerTelemetry telemetry_;
+  bool restart_pending_ = false;
 };
 
 }  // namespace tether

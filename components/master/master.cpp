@@ -21,16 +21,17 @@ DeviceSample MasterDevice::step(double t, const MasterInputs& in) {
   auto fh_star = [&op, hand](double tt) {
     return hand ? op.fh_star + op.fh_star_rate * (tt - op.stamp) : 0.0;
   };
+  const bool safe = in.safe;
   integ_.advance(
-      t, in.commands, in.n_commands, [](const CommandSample& c) { return c.f_cm; },
+      t, in.commands, safe ? 0 : in.n_commands, [](const CommandSample& c) { return c.f_cm; },
       [&](double tt, const model::AxisState& s, double f) {
-        return dyn.acceleration(s, f, fh_star(tt));
+        return dyn.acceleration(s, safe ? 0.0 : f, fh_star(tt));
       });
   DeviceSample out;
   out.stamp = t;
   out.x = integ_.state().x;
   out.v = integ_.state().v;
-  out.force = dyn.hand_force(integ_.state(), integ_.in_force().force, fh_star(t));
+  out.force = dyn.hand_force(integ_.state(), safe ? 0.0 : integ_.in_force().force, fh_star(t));
   integ_.fill_echo(out);
   return out;
 }

@@ -14,6 +14,7 @@ struct MasterInputs {
   const OperatorSample* op = nullptr;  // newest operator sample; nullptr: none yet (no hand)
   const DeliveredCommand* commands = nullptr;
   std::size_t n_commands = 0;
+  bool safe = false;  // safe mode: the master renders no force (commands are not applied)
 };
 
 class MasterDevice {

@@ -55,8 +55,8 @@ double AdaptivePredictiveController::piece_start(long j) const {
   return t(j);
 }
 
-void AdaptivePredictiveController::start(long k0) {
-  theta_ = cfg_.gains.theta_init;
+void AdaptivePredictiveController::start(long k0, const Theta* theta) {
+  theta_ = theta ? *theta : cfg_.gains.theta_init;
   Piece init;
   model_.build(theta_, init.A, init.B, init.b);
   init.u = cfg_.u_init;

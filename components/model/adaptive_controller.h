@@ -62,8 +62,9 @@ class AdaptivePredictiveController {
  public:
   explicit AdaptivePredictiveController(const ControllerCoreConfig& config);
 
-  // First step at grid index k0: the history of commands j < k0 holds u_init with θ̂_init.
-  void start(long k0);
+  // First step at grid index k0: the history of commands j < k0 holds u_init with θ̂_init,
+  // or with `theta` when given (a restart after a safe-mode episode keeps what was learnt).
+  void start(long k0, const Theta* theta = nullptr);
   bool started() const { return started_; }
 
   // One step at t_k = k Ts with the observed state X_k and the delay argument m_k (already

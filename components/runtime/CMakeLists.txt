@@ -2,6 +2,7 @@
 add_library(tether_runtime
   yaml_reader.cpp
   deployment_loader.cpp
+  deployment_dds.cpp
   rtt_trace_file.cpp
   recorder.cpp
   lockstep_executor.cpp
@@ -11,3 +12,20 @@ target_include_directories(tether_runtime PUBLIC ${PROJECT_SOURCE_DIR}/component
 target_link_libraries(tether_runtime PUBLIC
   tether_operator tether_master tether_slave tether_environment tether_relay tether_controller
   yaml-cpp spdlog::spdlog)
+
+# The DDS host: one participant per component, QoS from the deployment's XML profiles.
+add_library(tether_dds
+  dds/dds_context.cpp
+  dds/periodic_loop.cpp
+  dds/component_app.cpp
+  dds/source_apps.cpp
+  dds/device_apps.cpp
+  dds/controller_app.cpp
+  dds/relay_app.cpp
+  dds/component_factory.cpp
+)
+target_link_libraries(tether_dds PUBLIC tether_runtime tether_idl)
+
+# The launcher of `tether run`: processes, the protocol, merging their tables.
+add_library(tether_launch launch/child_process.cpp launch/launcher.cpp launch/merge.cpp)
+target_link_libraries(tether_launch PUBLIC tether_runtime)

@@ -21,6 +21,41 @@ struct DivergenceLimits {
   double max_command_n = 1e4;
 };
 
+// How `tether run` hosts the components over DDS. Profiles are names in the XML file;
+// nothing here is a QoS value.
+struct DdsSettings {
+  std::string qos_file;  // absolute, resolved against the deployment file
+  std::string participant_profile = "loopback";
+  std::string periodic_profile = "periodic";
+  std::string event_profile = "event";
+  int domain = 0;
+  double discovery_timeout_s = 10.0;
+  // Safety: an input older than this puts the affected side in safe mode.
+  double max_input_age_s = 0.005;
+  double relay_rate_hz = 2000.0;
+  // The controller ticks this fraction of a period after the devices, so a fresh sample is
+  // there when it wakes and its command reaches the devices before their next tick.
+  double controller_phase = 0.5;
+  // Topic name of each role (role -> name), defaults filled in by the loader.
+  std::vector<std::pair<std::string, std::string>> topics;
+  // Where each key came from, for errors found later (profiles missing from the XML file).
+  std::string source_file;
+  std::vector<std::pair<std::string, int>> lines;  // dotted key -> 1-based line
+  int line_of(const std::string& key) const {
+    for (const auto& l : lines) {
+      if (l.first == key) return l.second;
+    }
+    return 0;
+  }
+  const std::string& topic(const std::string& role) const {
+    for (const auto& t : topics) {
+      if (t.first == role) return t.second;
+    }
+    static const std::string none;
+    return none;
+  }
+};
+
 struct Deployment {
   std::string name;         // the file's stem unless `name:` says otherwise
   std::string source_path;  // the file it came from
@@ -37,6 +72,7 @@ struct Deployment {
   RelayParams relay;
   ControllerParams controller;
   std::string relay_description;  // how tau1 and tau2 were given, for the summary
+  DdsSettings dds;
 };
 
 }  // namespace tether::runtime

@@ -9,6 +9,7 @@
 #include "model/expression.h"
 #include "model/known_delay.h"
 #include "model/raised_cosine.h"
+#include "runtime/deployment_dds.h"
 #include "runtime/rtt_trace_file.h"
 
 namespace tether::runtime {
@@ -122,6 +123,8 @@ DeviceParams parse_device(const MapReader& m) {
   p.device = parse_impedance(m);
   p.initial_position = m.number("initial_position");
   p.substep_s = m.number_or("substep_s", 1e-4);
+  p.hold_stiffness = m.number_or("hold_stiffness", p.hold_stiffness);
+  p.hold_damping = m.number_or("hold_damping", p.hold_damping);
   m.finish();
   validate_at(m, p);
   return p;
@@ -366,6 +369,7 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
     m.finish();
     validate_at(m, c);
   }
+  d.dds = parse_dds(top, base.string());
   d.master.initial_command = d.controller.u_init(1);
   d.slave.initial_command = d.controller.u_init(0);
   top.finish();

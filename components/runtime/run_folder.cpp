@@ -76,7 +76,8 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-std::string summary_json(const Deployment& d, const SimResult& r, double wall_time_s) {
+std::string summary_json(const Deployment& d, const SimResult& r, double wall_time_s,
+                         const std::string& mode, const std::string& extra) {
   const TrackingMetrics& m = r.metrics;
   const auto rms_or_null = [](const RmsMax& x) { return x.count() ? num(x.rms()) : "null"; };
   const auto max_or_null = [](const RmsMax& x) { return x.count() ? num(x.max()) : "null"; };
@@ -87,7 +88,7 @@ std::string summary_json(const Deployment& d, const SimResult& r, double wall_ti
   os << "{\n"
      << "  \"deployment\": " << quoted(d.name) << ",\n"
      << "  \"source\": " << quoted(d.source_path) << ",\n"
-     << "  \"mode\": \"sim\",\n"
+     << "  \"mode\": " << quoted(mode) << ",\n"
      << "  \"duration_s\": " << num(d.duration_s) << ",\n"
      << "  \"simulated_s\": " << num(r.simulated_s) << ",\n"
      << "  \"wall_time_s\": " << num(wall_time_s) << ",\n"
@@ -122,7 +123,7 @@ std::string summary_json(const Deployment& d, const SimResult& r, double wall_ti
      << "    \"commands_rejected_out_of_order\": " << r.rejected_out_of_order << ",\n"
      << "    \"singular_input_holds\": " << r.singular_input_holds << ",\n"
      << "    \"relay_overflows\": " << r.relay_overflows << "\n"
-     << "  }\n"
+     << "  }" << extra << "\n"
      << "}\n";
   return os.str();
 }

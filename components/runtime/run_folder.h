@@ -30,7 +30,8 @@ class RunFolder {
   bool committed_ = false;
 };
 
-// summary.json of a lockstep run.
-std::string summary_json(const Deployment& d, const SimResult& r, double wall_time_s);
+// summary.json of a run; `mode` is "sim" or "run", `extra` more members (",\n  ..." form).
+std::string summary_json(const Deployment& d, const SimResult& r, double wall_time_s,
+                         const std::string& mode = "sim", const std::string& extra = "");
 
 }  // namespace tether::runtime

@@ -13,9 +13,15 @@ SlaveDevice::SlaveDevice(const DeviceParams& params, double t0)
 DeviceSample SlaveDevice::step(double t, const SlaveInputs& in) {
   if (in.env) env_ = *in.env;
   const model::SlaveWallDynamics dyn{params_.device, env_.stiffness, env_.damping};
+  if (in.safe && !holding_) hold_x_ = integ_.state().x;
+  holding_ = in.safe;
+  const bool hold = holding_;
+  const double kx = params_.hold_stiffness, kv = params_.hold_damping, x0 = hold_x_;
   integ_.advance(
-      t, in.commands, in.n_commands, [](const CommandSample& c) { return c.f_cs; },
-      [&](double, const model::AxisState& s, double f) { return dyn.acceleration(s, f); });
+      t, in.commands, hold ? 0 : in.n_commands, [](const CommandSample& c) { return c.f_cs; },
+      [&](double, const model::AxisState& s, double f) {
+        return dyn.acceleration(s, hold ? -kx * (s.x - x0) - kv * s.v : f);
+      });
   DeviceSample out;
   out.stamp = t;
   out.x = integ_.state().x;

@@ -13,6 +13,7 @@ struct SlaveInputs {
   const EnvironmentSample* env = nullptr;  // newest contact law; nullptr: free space
   const DeliveredCommand* commands = nullptr;
   std::size_t n_commands = 0;
+  bool safe = false;  // safe mode: hold the position where it was entered, ignore commands
 };
 
 class SlaveDevice {
@@ -25,6 +26,8 @@ class SlaveDevice {
   DeviceParams params_;
   DeviceIntegrator integ_;
   EnvironmentSample env_;
+  bool holding_ = false;
+  double hold_x_ = 0.0;
 };
 
 }  // namespace tether

@@ -1,0 +1,134 @@
+#include "runtime/dds/component_app.h"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+namespace tether::dds {
+
+std::atomic<bool> ComponentApp::stop_{false};
+
+DdsProfiles profiles_of(const runtime::Deployment& d) {
+  DdsProfiles p;
+  p.qos_file = d.dds.qos_file;
+  p.participant_profile = d.dds.participant_profile;
+  p.periodic_profile = d.dds.periodic_profile;
+  p.event_profile = d.dds.event_profile;
+  p.domain = d.dds.domain;
+  return p;
+}
+
+ComponentApp::ComponentApp(const runtime::Deployment& d, std::string name, std::string run_dir)
+    : d_(d), name_(std::move(name)), run_dir_(std::move(run_dir)) {
+  log_ = spdlog::get(name_);
+  if (!log_) log_ = spdlog::stderr_color_mt(name_);
+  log_->set_pattern("[%n] %l: %v");
+  ctx_ = std::make_unique<DdsContext>(profiles_of(d), "tether/" + name_);
+  health_ = std::make_unique<HealthWriter>(*ctx_, topic("health"), event());
+  health_msg_.name(name_);
+}
+
+long ComponentApp::ticks() const {
+  return static_cast<long>(std::llround(d_.duration_s / period_s()));
+}
+
+void ComponentApp::say(const std::string& line) {
+  // stdout is the protocol channel: one line, flushed at once.
+  std::fprintf(stdout, "%s\n", line.c_str());
+  std::fflush(stdout);
+}
+
+void ComponentApp::publish_health(HealthState s, double t) {
+  health_msg_.state(static_cast<std::uint8_t>(s));
+  health_msg_.deadline_misses(deadline_misses_);
+  health_msg_.liveliness_lost(liveliness_lost_);
+  health_msg_.safe_episodes(safe_episodes_);
+  health_msg_.samples_in(samples_in_);
+  health_msg_.samples_out(samples_out_);
+  health_msg_.max_input_age_ms(max_input_age_s_ * 1e3);
+  health_msg_.stamp(t);
+  health_->write(health_msg_);
+}
+
+bool ComponentApp::wait_for_start(std::int64_t& epoch_ns) {
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    if (line.rfind("START ", 0) == 0) {
+      epoch_ns = std::stoll(line.substr(6));
+      return true;
+    }
+    if (line == "STOP") return false;
+  }
+  return false;  // the launcher went away
+}
+
+int ComponentApp::run() {
+  struct Shutdown {
+    DdsContext& c;
+    ~Shutdown() { c.shutdown(); }
+  } shutdown{*ctx_};
+
+  publish_health(HealthState::kStarting, 0.0);
+  // Discovery: bounded, polled at 10 ms (a match is an event we could wait on, but across
+  // several endpoints a poll is simpler and the bound is what matters).
+  const std::int64_t give_up =
+      monotonic_ns() + static_cast<std::int64_t>(d_.dds.discovery_timeout_s * 1e9);
+  while (!matched()) {
+    if (stop_.load()) return 3;
+    if (monotonic_ns() > give_up) {
+      log_->error("discovery incomplete after {:.1f} s", d_.dds.discovery_timeout_s);
+      say("FAILED discovery");
+      return 4;
+    }
+    usleep(10'000);
+  }
+  publish_health(HealthState::kReady, 0.0);
+  say("READY");
+  std::int64_t epoch = 0;
+  if (!wait_for_start(epoch)) return 3;
+
+  set_minimal_timer_slack();
+  const auto period_ns = static_cast<std::int64_t>(std::llround(period_s() * 1e9));
+  PeriodicLoop loop(epoch + static_cast<std::int64_t>(std::llround(phase() * d_.period_s * 1e9)),
+                    period_ns);
+  const long n = ticks();
+  const long health_every = std::max<long>(1, static_cast<long>(0.1 / period_s()));
+  long k = 0;
+  bool was_safe = false;
+  for (; k <= n && !stop_.load(); ++k) {
+    loop.wait(k);
+    const double t = static_cast<double>(k) * period_s();
+    tick(k, t);
+    const bool safe = is_safe();
+    if (safe != was_safe || k % health_every == 0) {
+      publish_health(safe ? HealthState::kSafe : HealthState::kRunning, t);
+      was_safe = safe;
+    }
+  }
+  loop_missed_ = loop.missed();
+  loop_max_late_ms_ = static_cast<double>(loop.max_late_ns()) * 1e-6;
+  const std::string stats = finish(run_dir_ + "/" + name_ + ".csv");
+  publish_health(HealthState::kStopped, static_cast<double>(k) * period_s());
+  {
+    std::ofstream js(run_dir_ + "/" + name_ + ".json");
+    js << "{\n  \"component\": \"" << name_ << "\",\n  \"pid\": " << getpid()
+       << ",\n  \"ticks\": " << k << ",\n  \"completed\": " << (k > n ? "true" : "false")
+       << ",\n  \"deadline_misses\": " << deadline_misses_
+       << ",\n  \"liveliness_lost\": " << liveliness_lost_
+       << ",\n  \"safe_episodes\": " << safe_episodes_ << ",\n  \"samples_in\": " << samples_in_
+       << ",\n  \"samples_out\": " << samples_out_
+       << ",\n  \"max_input_age_ms\": " << max_input_age_s_ * 1e3
+       << ",\n  \"loop_missed_periods\": " << loop_missed_
+       << ",\n  \"loop_max_late_ms\": " << loop_max_late_ms_ << (stats.empty() ? "" : ",\n")
+       << stats << "\n}\n";
+  }
+  say("DONE");
+  return 0;
+}
+
+}  // namespace tether::dds

@@ -1,0 +1,108 @@
+#include "runtime/dds/controller_app.h"
+
+#include <cmath>
+
+#include "runtime/dds/convert.h"
+
+namespace tether::dds {
+
+ControllerApp::ControllerApp(const runtime::Deployment& d, const std::string& run_dir)
+    : ComponentApp(d, "controller", run_dir),
+      controller_(d.controller),
+      master_delayed_(ctx(), topic("master_state_delayed"), periodic()),
+      slave_delayed_(ctx(), topic("slave_state_delayed"), periodic()),
+      master_raw_(ctx(), topic("master_state"), periodic()),
+      slave_raw_(ctx(), topic("slave_state"), periodic()),
+      command_out_(ctx(), topic("command"), periodic()),
+      telemetry_out_(ctx(), topic("telemetry"), periodic()),
+      safe_(logger()),
+      table_({"k", "t", "active", "safe", "f_cs", "f_cm", "d", "m", "q", "dq_dt", "dd_dt",
+              "delay_margin", "delay_model_error", "theta1", "theta2", "theta3", "theta4",
+              "theta5", "theta6", "theta7", "y1", "y2"},
+             ticks()) {}
+
+bool ControllerApp::matched() const {
+  return master_delayed_.status().matched > 0 && slave_delayed_.status().matched > 0 &&
+         master_raw_.status().matched > 0 && slave_raw_.status().matched > 0 &&
+         command_out_.matched() > 0;
+}
+
+const char* ControllerApp::unsafe_reason() const {
+  static const char* names[4] = {"delayed master state too old", "delayed slave state too old",
+                                 "master stopped publishing", "slave stopped publishing"};
+  for (int i = 0; i < 4; ++i) {
+    if (ages_[i].seen() && ages_[i].age_s() > deployment().dds.max_input_age_s) return names[i];
+  }
+  if (master_raw_.status().alive.load() == 0 && ages_[2].seen()) return "master liveliness lost";
+  if (slave_raw_.status().alive.load() == 0 && ages_[3].seen()) return "slave liveliness lost";
+  if (diverged_) return "the loop diverged";
+  return nullptr;
+}
+
+void ControllerApp::tick(long k, double t) {
+  const double Ts = deployment().period_s;
+  const bool fm = master_delayed_.take() == ReadResult::kNewData;
+  const bool fs = slave_delayed_.take() == ReadResult::kNewData;
+  const bool rm = master_raw_.take() == ReadResult::kNewData;
+  const bool rs = slave_raw_.take() == ReadResult::kNewData;
+  ages_[0].update(fm, Ts);
+  ages_[1].update(fs, Ts);
+  ages_[2].update(rm, Ts);
+  ages_[3].update(rs, Ts);
+  count_in((fm ? 1 : 0) + (fs ? 1 : 0));
+  for (int i = 0; i < 2; ++i) max_input_age_s_ = std::max(max_input_age_s_, ages_[i].max_s());
+  if (fm) master_ = from_wire(master_delayed_.latest());
+  if (fs) slave_ = from_wire(slave_delayed_.latest());
+
+  const char* why = unsafe_reason();
+  const bool safe = safe_.update(why != nullptr, t, why ? why : "");
+  CommandSample cmd;
+  ControllerTelemetry tm;
+  std::uint8_t mode = 0;
+  if (safe) {
+    controller_.suspend();
+    cmd.seq = static_cast<std::uint64_t>(k);
+    cmd.sent_at = t;
+    mode = 2;
+  } else {
+    const ControllerOutput out =
+        controller_.step(k, {master_delayed_.has_data() ? &master_ : nullptr,
+                             slave_delayed_.has_data() ? &slave_ : nullptr});
+    cmd = out.command;
+    tm = out.telemetry;
+    mode = tm.active ? 1 : 0;
+    const runtime::DivergenceLimits& lim = deployment().divergence;
+    const bool finite = std::isfinite(cmd.f_cm) && std::isfinite(cmd.f_cs);
+    if (!finite || std::abs(cmd.f_cm) > lim.max_command_n || std::abs(cmd.f_cs) > lim.max_command_n ||
+        std::abs(master_.x) > lim.max_position_m || std::abs(slave_.x) > lim.max_position_m) {
+      diverged_ = true;
+      say("DIVERGED " + std::to_string(t));
+      cmd.f_cm = cmd.f_cs = 0.0;
+      mode = 2;
+    }
+  }
+  to_wire(cmd, mode == 2 ? 1 : 0, command_msg_);
+  command_out_.write(command_msg_);
+  to_wire(t, tm, mode, telemetry_msg_);
+  telemetry_out_.write(telemetry_msg_);
+  count_out(2);
+  if (double* r = table_.row(k)) {
+    const double v[] = {static_cast<double>(k), t, tm.active ? 1.0 : 0.0, safe ? 1.0 : 0.0,
+                        cmd.f_cs, cmd.f_cm, tm.d, tm.m, tm.q, tm.qdot, tm.dd_dt, tm.margin,
+                        tm.model_error, tm.theta(0), tm.theta(1), tm.theta(2), tm.theta(3),
+                        tm.theta(4), tm.theta(5), tm.theta(6), tm.y(0), tm.y(1)};
+    std::copy(std::begin(v), std::end(v), r);
+  }
+}
+
+std::string ControllerApp::finish(const std::string& csv) {
+  for (const StateReader* r : {&master_delayed_, &slave_delayed_, &master_raw_, &slave_raw_}) {
+    deadline_misses_ += r->status().deadline_misses.load();
+    liveliness_lost_ += r->status().liveliness_lost.load();
+  }
+  safe_episodes_ = safe_.episodes();
+  table_.write_csv(csv);
+  return std::string("  \"diverged\": ") + (diverged_ ? "true" : "false");
+}
+
+}  // namespace tether::dds

@@ -1,0 +1,94 @@
+#include "runtime/dds/dds_context.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastrtps/attributes/ParticipantAttributes.h>
+#include <fastrtps/attributes/PublisherAttributes.h>
+#include <fastrtps/attributes/SubscriberAttributes.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include <filesystem>
+#include <mutex>
+
+namespace tether::dds {
+namespace xml = eprosima::fastrtps::xmlparser;
+
+namespace {
+
+// The factory keeps loaded profiles process-wide; load each file once.
+void load_once(const std::string& file) {
+  static std::mutex mu;
+  static std::string loaded;
+  std::lock_guard<std::mutex> lock(mu);
+  if (loaded == file) return;
+  if (!std::filesystem::exists(file)) throw DdsError(file + ": QoS profile file not found");
+  if (xml::XMLProfileManager::loadXMLFile(file) != xml::XMLP_ret::XML_OK) {
+    throw DdsError(file + ": not a valid Fast DDS XML profile file");
+  }
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError(file + ": Fast DDS could not load it");
+  }
+  loaded = file;
+}
+
+}  // namespace
+
+void check_profiles(const DdsProfiles& p) {
+  load_once(p.qos_file);
+  eprosima::fastrtps::ParticipantAttributes pa;
+  if (xml::XMLProfileManager::fillParticipantAttributes(p.participant_profile, pa, false) !=
+      xml::XMLP_ret::XML_OK) {
+    throw DdsError(p.qos_file + ": no participant profile '" + p.participant_profile + "'");
+  }
+  for (const std::string& name : {p.periodic_profile, p.event_profile}) {
+    eprosima::fastrtps::PublisherAttributes w;
+    eprosima::fastrtps::SubscriberAttributes r;
+    if (xml::XMLProfileManager::fillPublisherAttributes(name, w, false) != xml::XMLP_ret::XML_OK) {
+      throw DdsError(p.qos_file + ": no data_writer profile '" + name + "'");
+    }
+    if (xml::XMLProfileManager::fillSubscriberAttributes(name, r, false) !=
+        xml::XMLP_ret::XML_OK) {
+      throw DdsError(p.qos_file + ": no data_reader profile '" + name + "'");
+    }
+  }
+}
+
+DdsContext::DdsContext(const DdsProfiles& profiles, const std::string& participant_name)
+    : profiles_(profiles) {
+  check_profiles(profiles_);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profiles_.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("participant profile '" + profiles_.participant_profile + "' unreadable");
+  }
+  qos.name(participant_name);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(profiles_.domain), qos);
+  if (!participant_) throw DdsError("cannot create participant " + participant_name);
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create publisher/subscriber");
+}
+
+DdsContext::~DdsContext() { shutdown(); }
+
+void DdsContext::shutdown() {
+  if (participant_) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+  }
+}
+
+fdds::Topic* DdsContext::topic(const std::string& name, fdds::TypeSupport type) {
+  // Creating the same topic twice in one participant returns nullptr: look it up first.
+  if (auto* d = participant_->lookup_topicdescription(name)) return static_cast<fdds::Topic*>(d);
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    // Already registered by an earlier topic of the same type: fine.
+  }
+  fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (!t) throw DdsError("cannot create topic " + name + " of type " + type.get_type_name());
+  return t;
+}
+
+}  // namespace tether::dds

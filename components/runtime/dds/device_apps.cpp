@@ -1,0 +1,106 @@
+#include "runtime/dds/device_apps.h"
+
+#include "runtime/dds/convert.h"
+
+namespace tether::dds {
+
+DeviceHost::DeviceHost(const runtime::Deployment& d, const std::string& name,
+                       const char* command_role, const char* state_role,
+                       const std::string& run_dir)
+    : ComponentApp(d, name, run_dir),
+      commands_(ctx(), topic(command_role), periodic()),
+      health_in_(ctx(), topic("health"), event()),
+      state_out_(ctx(), topic(state_role), periodic()),
+      safe_(logger()),
+      table_({"k", "t", "x", "v", "force", "command_seq", "safe"}, ticks()) {}
+
+bool DeviceHost::matched_base() const {
+  return commands_.status().matched > 0 && state_out_.matched() > 0;
+}
+
+std::size_t DeviceHost::take_inputs(double t, DeliveredCommand* out) {
+  std::size_t n = 0;
+  const bool fresh = commands_.take() == ReadResult::kNewData;
+  if (fresh) {
+    count_in();
+    // The relay says when the network delivered it; the physics applies it from then.
+    out[0] = {from_wire(commands_.latest()), commands_.latest().delivered_at()};
+    n = 1;
+  }
+  command_age_.update(fresh, deployment().period_s);
+  health_in_.take_each([this](const tether_msgs::ComponentHealth& h) {
+    if (h.name() == "controller") {
+      controller_safe_ = h.state() == static_cast<std::uint8_t>(HealthState::kSafe);
+    }
+  });
+  const bool stale = command_age_.seen() && command_age_.age_s() > deployment().dds.max_input_age_s;
+  safe_.update(controller_safe_ || stale, t,
+               controller_safe_ ? "the controller is in safe mode" : "commands stopped");
+  max_input_age_s_ = command_age_.max_s();
+  return n;
+}
+
+void DeviceHost::publish(long k, double t, const DeviceSample& s) {
+  to_wire(s, safe_.safe() ? 1 : 0, msg_);
+  state_out_.write(msg_);
+  count_out();
+  if (double* r = table_.row(k)) {
+    r[0] = static_cast<double>(k);
+    r[1] = t;
+    r[2] = s.x;
+    r[3] = s.v;
+    r[4] = s.force;
+    r[5] = static_cast<double>(s.command_seq);
+    r[6] = safe_.safe() ? 1.0 : 0.0;
+  }
+}
+
+std::string DeviceHost::finish_base(const std::string& csv) {
+  deadline_misses_ = commands_.status().deadline_misses.load();
+  liveliness_lost_ = commands_.status().liveliness_lost.load();
+  safe_episodes_ = safe_.episodes();
+  table_.write_csv(csv);
+  return "";
+}
+
+MasterApp::MasterApp(const runtime::Deployment& d, const std::string& run_dir)
+    : DeviceHost(d, "master", "command_to_master", "master_state", run_dir),
+      device_(d.master, 0.0),
+      op_in_(ctx(), topic("operator_force"), periodic()) {}
+
+void MasterApp::tick(long k, double t) {
+  DeliveredCommand cmd[1];
+  const std::size_t n = take_inputs(t, cmd);
+  if (op_in_.take() == ReadResult::kNewData) {
+    op_ = from_wire(op_in_.latest());
+    count_in();
+  }
+  MasterInputs in;
+  in.op = op_in_.has_data() ? &op_ : nullptr;
+  in.commands = cmd;
+  in.n_commands = n;
+  in.safe = safe_.safe();
+  publish(k, t, device_.step(t, in));
+}
+
+SlaveApp::SlaveApp(const runtime::Deployment& d, const std::string& run_dir)
+    : DeviceHost(d, "slave", "command_to_slave", "slave_state", run_dir),
+      device_(d.slave, 0.0),
+      env_in_(ctx(), topic("environment_force"), periodic()) {}
+
+void SlaveApp::tick(long k, double t) {
+  DeliveredCommand cmd[1];
+  const std::size_t n = take_inputs(t, cmd);
+  if (env_in_.take() == ReadResult::kNewData) {
+    env_ = from_wire(env_in_.latest());
+    count_in();
+  }
+  SlaveInputs in;
+  in.env = env_in_.has_data() ? &env_ : nullptr;
+  in.commands = cmd;
+  in.n_commands = n;
+  in.safe = safe_.safe();
+  publish(k, t, device_.step(t, in));
+}
+
+}  // namespace tether::dds

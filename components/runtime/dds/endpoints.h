@@ -1,0 +1,131 @@
+// Typed writers and readers over DdsContext, with the data writer/reader profile named by
+// the deployment. A reader returns the newest sample with an explicit NoData / OldData /
+// NewData, and counts deadline misses, liveliness changes and matches from its listener.
+#pragma once
+
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+#include "runtime/dds/dds_context.h"
+
+namespace tether::dds {
+
+enum class ReadResult { kNoData, kOldData, kNewData };
+
+class WriterStatus : public fdds::DataWriterListener {
+ public:
+  void on_publication_matched(fdds::DataWriter*,
+                              const fdds::PublicationMatchedStatus& s) override {
+    matched.store(s.current_count);
+  }
+  std::atomic<int> matched{0};
+};
+
+template <class T, class PubSubType>
+class Writer {
+ public:
+  Writer(DdsContext& ctx, const std::string& topic, const std::string& profile) {
+    fdds::Topic* t = ctx.topic(topic, fdds::TypeSupport(new PubSubType()));
+    writer_ = ctx.publisher()->create_datawriter_with_profile(t, profile, &status_,
+                                                              fdds::StatusMask::publication_matched());
+    if (!writer_) throw DdsError("cannot create writer on " + topic + " with profile " + profile);
+  }
+  bool write(T& sample) {
+    ++written_;
+    return writer_->write(&sample);
+  }
+  int matched() const { return status_.matched.load(); }
+  std::uint64_t written() const { return written_; }
+
+ private:
+  WriterStatus status_;
+  fdds::DataWriter* writer_ = nullptr;
+  std::uint64_t written_ = 0;
+};
+
+class ReaderStatus : public fdds::DataReaderListener {
+ public:
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& s) override {
+    matched.store(s.current_count);
+  }
+  void on_requested_deadline_missed(fdds::DataReader*,
+                                    const fdds::RequestedDeadlineMissedStatus&) override {
+    ++deadline_misses;
+  }
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) override {
+    alive.store(s.alive_count);
+    if (s.not_alive_count_change > 0) ++liveliness_lost;
+  }
+  std::atomic<int> matched{0};
+  std::atomic<int> alive{0};
+  std::atomic<std::uint64_t> deadline_misses{0};
+  std::atomic<std::uint64_t> liveliness_lost{0};
+};
+
+template <class T, class PubSubType>
+class Reader {
+ public:
+  Reader(DdsContext& ctx, const std::string& topic, const std::string& profile) : topic_(topic) {
+    fdds::Topic* t = ctx.topic(topic, fdds::TypeSupport(new PubSubType()));
+    fdds::StatusMask mask = fdds::StatusMask::subscription_matched();
+    mask << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::liveliness_changed();
+    reader_ = ctx.subscriber()->create_datareader_with_profile(t, profile, &status_, mask);
+    if (!reader_) throw DdsError("cannot create reader on " + topic + " with profile " + profile);
+  }
+
+  // Takes everything queued and keeps the newest in `latest()`.
+  ReadResult take() {
+    bool got = false;
+    fdds::SampleInfo info;
+    while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      latest_ = scratch_;
+      got = true;
+      ++received_;
+    }
+    if (got) {
+      has_ = true;
+      return ReadResult::kNewData;
+    }
+    return has_ ? ReadResult::kOldData : ReadResult::kNoData;
+  }
+  // Takes every queued sample, calling f on each in arrival order (the relay needs all).
+  template <class F>
+  std::size_t take_each(F&& f) {
+    std::size_t n = 0;
+    fdds::SampleInfo info;
+    while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      f(scratch_);
+      ++n;
+      ++received_;
+    }
+    return n;
+  }
+  const T& latest() const { return latest_; }
+  bool has_data() const { return has_; }
+  const ReaderStatus& status() const { return status_; }
+  std::uint64_t received() const { return received_; }
+  const std::string& topic() const { return topic_; }
+  fdds::DataReader* raw() const { return reader_; }
+
+ private:
+  std::string topic_;
+  ReaderStatus status_;
+  fdds::DataReader* reader_ = nullptr;
+  T scratch_;
+  T latest_;
+  bool has_ = false;
+  std::uint64_t received_ = 0;
+};
+
+}  // namespace tether::dds

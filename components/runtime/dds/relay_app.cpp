@@ -1,0 +1,114 @@
+#include "runtime/dds/relay_app.h"
+
+#include <cmath>
+
+#include "runtime/dds/convert.h"
+
+namespace tether::dds {
+namespace {
+
+// Publish at the last relay tick at least this long before the consumer's tick: the
+// loopback transport's p99 is ~0.35 ms.
+constexpr double kTransportMargin = 0.1e-3;
+
+}  // namespace
+
+RelayApp::RelayApp(const runtime::Deployment& d, const std::string& run_dir)
+    : ComponentApp(d, "relay", run_dir),
+      relay_(d.relay),
+      command_in_(ctx(), topic("command"), periodic()),
+      master_in_(ctx(), topic("master_state"), periodic()),
+      slave_in_(ctx(), topic("slave_state"), periodic()),
+      to_master_(ctx(), topic("command_to_master"), periodic()),
+      to_slave_(ctx(), topic("command_to_slave"), periodic()),
+      master_out_(ctx(), topic("master_state_delayed"), periodic()),
+      slave_out_(ctx(), topic("slave_state_delayed"), periodic()),
+      stamps_out_(ctx(), topic("relay_stamps"), periodic()),
+      due_(d.relay.capacity),
+      table_({"k", "t", "tau1", "tau2"},
+             static_cast<long>(std::llround(d.duration_s / d.period_s))) {}
+
+bool RelayApp::matched() const {
+  return command_in_.status().matched > 0 && master_in_.status().matched > 0 &&
+         slave_in_.status().matched > 0 && to_master_.matched() > 0 && to_slave_.matched() > 0 &&
+         master_out_.matched() > 0 && slave_out_.matched() > 0;
+}
+
+double RelayApp::horizon(double now, double phase) const {
+  const double Ts = deployment().period_s;
+  const double next = (std::ceil(now / Ts - phase) + phase) * Ts;
+  // The window [next - margin - relay period, next) holds exactly one relay tick.
+  return next - now <= kTransportMargin + period_s() ? next : next - Ts;
+}
+
+void RelayApp::stamp(RelayChannel ch, double published_at) {
+  const RelayStamp& s = relay_.last_stamp(ch);
+  stamp_msg_.seq(s.seq);
+  stamp_msg_.channel(static_cast<std::uint8_t>(ch));
+  stamp_msg_.ingress(s.ingress);
+  stamp_msg_.egress(s.egress);
+  stamp_msg_.imposed(s.imposed);
+  stamp_msg_.profile(relay_.imposed(ch, s.egress));
+  stamp_msg_.base(published_at - s.egress);  // negative: published ahead of the arrival time
+  stamps_out_.write(stamp_msg_);
+}
+
+void RelayApp::tick(long k, double now) {
+  const double Ts = deployment().period_s;
+  const double ctl_phase = deployment().dds.controller_phase;
+  // Ingress: the network's clock starts when the producer sent the sample, not when it
+  // reached us, so transport to the relay is part of the shaped delay.
+  count_in(command_in_.take_each([&](const tether_msgs::Command& c) {
+    relay_.send_command(from_wire(c), c.sent_at() + ctl_phase * Ts);
+  }));
+  count_in(master_in_.take_each([&](const tether_msgs::DeviceState& s) {
+    relay_.send_master_state(from_wire(s), s.stamp());
+  }));
+  count_in(slave_in_.take_each([&](const tether_msgs::DeviceState& s) {
+    relay_.send_slave_state(from_wire(s), s.stamp());
+  }));
+
+  const double dev_h = horizon(now, 0.0);
+  for (RelayChannel ch : {RelayChannel::kCommandToSlave, RelayChannel::kCommandToMaster}) {
+    const std::size_t n = relay_.release_commands(ch, dev_h, due_.data(), due_.size());
+    if (n == 0) continue;
+    // Devices keep only the newest command; the older ones would be dropped by keep-last-1.
+    const DeliveredCommand& c = due_[n - 1];
+    if (c.arrival < now - Ts) ++late_;
+    to_wire(c.command, 0, command_msg_);
+    command_msg_.delivered_at(c.arrival);
+    (ch == RelayChannel::kCommandToSlave ? to_slave_ : to_master_).write(command_msg_);
+    count_out();
+    stamp(ch, now);
+  }
+  const double ctl_h = horizon(now, ctl_phase);
+  DeviceSample s;
+  for (RelayChannel ch : {RelayChannel::kSlaveToController, RelayChannel::kMasterToController}) {
+    if (!relay_.release_state(ch, ctl_h, s)) continue;
+    to_wire(s, 0, state_msg_);
+    (ch == RelayChannel::kSlaveToController ? slave_out_ : master_out_).write(state_msg_);
+    count_out();
+    stamp(ch, now);
+  }
+  const long per_ms = std::max<long>(1, std::lround(Ts / period_s()));
+  if (k % per_ms == 0) {
+    if (double* r = table_.row(k / per_ms)) {
+      r[0] = static_cast<double>(k / per_ms);
+      r[1] = now;
+      r[2] = relay_.imposed(RelayChannel::kCommandToSlave, now);
+      r[3] = relay_.imposed(RelayChannel::kSlaveToController, now);
+    }
+  }
+}
+
+std::string RelayApp::finish(const std::string& csv) {
+  for (const StateReader* r : {&master_in_, &slave_in_}) {
+    deadline_misses_ += r->status().deadline_misses.load();
+  }
+  deadline_misses_ += command_in_.status().deadline_misses.load();
+  table_.write_csv(csv);
+  return "  \"late\": " + std::to_string(late_) + ",\n  \"overflowed\": " +
+         std::to_string(relay_.overflowed());
+}
+
+}  // namespace tether::dds

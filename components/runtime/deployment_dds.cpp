@@ -1,0 +1,91 @@
+#include "runtime/deployment_dds.h"
+
+#include <filesystem>
+
+#include "common/param_error.h"
+
+namespace tether::runtime {
+namespace fs = std::filesystem;
+
+const TopicRole kTopicRoles[] = {
+    {"operator_force", "OperatorForce", "tether/operator_force"},
+    {"environment_force", "EnvironmentForce", "tether/environment_force"},
+    {"master_state", "DeviceState", "tether/master_state"},
+    {"slave_state", "DeviceState", "tether/slave_state"},
+    {"master_state_delayed", "DeviceState", "tether/master_state_delayed"},
+    {"slave_state_delayed", "DeviceState", "tether/slave_state_delayed"},
+    {"command", "Command", "tether/command"},
+    {"command_to_master", "Command", "tether/command_to_master"},
+    {"command_to_slave", "Command", "tether/command_to_slave"},
+    {"relay_stamps", "RelayStamp", "tether/relay_stamps"},
+    {"telemetry", "ControllerTelemetry", "tether/controller_telemetry"},
+    {"health", "ComponentHealth", "tether/health"},
+};
+const std::size_t kTopicRoleCount = sizeof(kTopicRoles) / sizeof(kTopicRoles[0]);
+
+namespace {
+
+int line(const YAML::Node& n) { return n.IsDefined() ? n.Mark().line + 1 : 0; }
+
+}  // namespace
+
+DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
+  DdsSettings s;
+  s.source_file = top.source().file;
+  std::string qos = (fs::path(base_dir) / ".." / "qos" / "tether.xml").string();
+  for (const auto& r : kTopicRoles) s.topics.emplace_back(r.role, r.default_name);
+  if (top.has("dds")) {
+    const MapReader m = top.map("dds");
+    auto note = [&](const std::string& key) {
+      if (m.has(key)) s.lines.emplace_back("dds." + key, line(m.yaml()[key]));
+    };
+    for (const char* k : {"qos_file", "participant_profile", "periodic_profile", "event_profile"})
+      note(k);
+    if (m.has("qos_file")) {
+      const fs::path p(m.text("qos_file"));
+      qos = (p.is_absolute() ? p : fs::path(base_dir) / p).string();
+    }
+    s.participant_profile = m.text_or("participant_profile", s.participant_profile);
+    s.periodic_profile = m.text_or("periodic_profile", s.periodic_profile);
+    s.event_profile = m.text_or("event_profile", s.event_profile);
+    const double domain = m.number_or("domain", 0);
+    if (domain < 0 || domain > 232 || domain != static_cast<int>(domain)) {
+      m.fail("domain", "must be a whole number in [0, 232] (got " + to_text(domain) + ")");
+    }
+    s.domain = static_cast<int>(domain);
+    s.discovery_timeout_s = m.number_or("discovery_timeout_s", s.discovery_timeout_s);
+    if (!(s.discovery_timeout_s > 0)) m.fail("discovery_timeout_s", "must be > 0");
+    s.max_input_age_s = m.number_or("max_input_age_s", s.max_input_age_s);
+    if (!(s.max_input_age_s > 0)) m.fail("max_input_age_s", "must be > 0");
+    s.relay_rate_hz = m.number_or("relay_rate_hz", s.relay_rate_hz);
+    if (!(s.relay_rate_hz >= 1000 && s.relay_rate_hz <= 20000)) {
+      m.fail("relay_rate_hz", "must be in [1000, 20000] (got " + to_text(s.relay_rate_hz) + ")");
+    }
+    s.controller_phase = m.number_or("controller_phase", s.controller_phase);
+    if (!(s.controller_phase >= 0 && s.controller_phase < 1)) {
+      m.fail("controller_phase", "must be in [0, 1) (got " + to_text(s.controller_phase) + ")");
+    }
+    if (m.has("topics")) {
+      const MapReader t = m.map("topics");
+      for (auto& [role, name] : s.topics) name = t.text_or(role, name);
+      t.finish();
+      // Two roles on one topic name would be a type clash (or two streams mixed into one).
+      for (std::size_t i = 0; i < kTopicRoleCount; ++i) {
+        for (std::size_t j = i + 1; j < kTopicRoleCount; ++j) {
+          if (s.topics[i].second != s.topics[j].second) continue;
+          const std::string a = s.topics[i].first, b = s.topics[j].first;
+          const std::string key = t.has(b) ? b : a;
+          const bool same = std::string(kTopicRoles[i].type) == kTopicRoles[j].type;
+          t.fail(key, std::string(same ? "same topic name as " : "mismatched topic types: ") +
+                          "dds.topics." + (key == b ? a : b) + " is also '" + s.topics[i].second +
+                          "' (" + kTopicRoles[i].type + " vs " + kTopicRoles[j].type + ")");
+        }
+      }
+    }
+    m.finish();
+  }
+  s.qos_file = fs::weakly_canonical(fs::absolute(qos)).string();
+  return s;
+}
+
+}  // namespace tether::runtime

@@ -1,0 +1,114 @@
+#include "runtime/launch/child_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace tether::launch {
+
+ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, std::string log_path)
+    : name_(std::move(name)), argv_(std::move(argv)), log_path_(std::move(log_path)) {}
+
+ChildProcess::~ChildProcess() {
+  if (running()) {
+    ::kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  if (in_fd_ >= 0) close(in_fd_);
+  if (out_fd_ >= 0) close(out_fd_);
+}
+
+void ChildProcess::start() {
+  if (exited_) {
+    cpu_before_ += cpu_s();
+    ++restarts;
+  }
+  if (in_fd_ >= 0) close(in_fd_);
+  if (out_fd_ >= 0) close(out_fd_);
+  int in[2], out[2];
+  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  }
+  const int log = open(log_path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (log < 0) throw std::runtime_error(log_path_ + ": " + std::strerror(errno));
+  std::vector<char*> args;
+  for (auto& a : argv_) args.push_back(a.data());
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    dup2(in[0], 0);
+    dup2(out[1], 1);
+    dup2(log, 2);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(in[0]);
+  close(out[1]);
+  close(log);
+  in_fd_ = in[1];
+  out_fd_ = out[0];
+  fcntl(out_fd_, F_SETFL, O_NONBLOCK);
+  pid_ = pid;
+  exited_ = false;
+  partial_.clear();
+}
+
+bool ChildProcess::send(const std::string& line) {
+  if (in_fd_ < 0) return false;
+  const std::string l = line + "\n";
+  return write(in_fd_, l.data(), l.size()) == static_cast<ssize_t>(l.size());
+}
+
+void ChildProcess::read_lines(std::vector<std::string>& lines) {
+  if (out_fd_ < 0) return;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = read(out_fd_, buf, sizeof buf);
+    if (n <= 0) break;
+    partial_.append(buf, static_cast<std::size_t>(n));
+  }
+  std::size_t at;
+  while ((at = partial_.find('\n')) != std::string::npos) {
+    lines.push_back(partial_.substr(0, at));
+    partial_.erase(0, at + 1);
+  }
+}
+
+void ChildProcess::signal(int sig) const {
+  if (running()) ::kill(pid_, sig);
+}
+
+bool ChildProcess::reap() {
+  if (exited_ || pid_ <= 0) return exited_;
+  const pid_t r = wait4(pid_, &status_, WNOHANG, &usage_);
+  if (r == pid_) exited_ = true;
+  return exited_;
+}
+
+bool ChildProcess::clean_exit() const {
+  return exited_ && WIFEXITED(status_) && WEXITSTATUS(status_) == 0;
+}
+
+std::string ChildProcess::how_it_ended() const {
+  if (!exited_) return "running";
+  if (WIFEXITED(status_)) return "exit " + std::to_string(WEXITSTATUS(status_));
+  if (WIFSIGNALED(status_)) {
+    return "signal " + std::to_string(WTERMSIG(status_)) + " (" + strsignal(WTERMSIG(status_)) + ")";
+  }
+  return "unknown";
+}
+
+double ChildProcess::cpu_s() const {
+  const auto tv = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  return cpu_before_ + (exited_ ? tv(usage_.ru_utime) + tv(usage_.ru_stime) : 0.0);
+}
+
+double ChildProcess::rss_mb() const { return exited_ ? usage_.ru_maxrss / 1024.0 : 0.0; }
+
+}  // namespace tether::launch

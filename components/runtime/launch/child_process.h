@@ -1,0 +1,53 @@
+// A component process started by the launcher: fork/exec with its stdin and stdout on
+// pipes (the line protocol of component_app.h) and its stderr in a log file.
+#pragma once
+
+#include <sys/resource.h>
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace tether::launch {
+
+class ChildProcess {
+ public:
+  ChildProcess(std::string name, std::vector<std::string> argv, std::string log_path);
+  ~ChildProcess();  // never leaves a process behind: SIGKILL if still running
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  void start();                          // throws std::runtime_error
+  bool send(const std::string& line);    // one line on its stdin
+  // Reads what is available on its stdout; complete lines are appended to `lines`.
+  void read_lines(std::vector<std::string>& lines);
+  int stdout_fd() const { return out_fd_; }
+  void signal(int sig) const;
+  // Non-blocking reap. True once it has exited (status and rusage are then valid).
+  bool reap();
+  bool running() const { return pid_ > 0 && !exited_; }
+  bool exited() const { return exited_; }
+  std::string how_it_ended() const;      // "exit 0", "signal 9 (Killed)"
+  bool clean_exit() const;
+
+  const std::string& name() const { return name_; }
+  pid_t pid() const { return pid_; }
+  double cpu_s() const;
+  double rss_mb() const;
+  int restarts = 0;
+
+ private:
+  std::string name_;
+  std::vector<std::string> argv_;
+  std::string log_path_;
+  pid_t pid_ = -1;
+  int in_fd_ = -1;
+  int out_fd_ = -1;
+  std::string partial_;
+  bool exited_ = false;
+  int status_ = 0;
+  rusage usage_{};
+  double cpu_before_ = 0.0;  // of earlier incarnations, after a restart
+};
+
+}  // namespace tether::launch

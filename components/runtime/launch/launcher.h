@@ -1,0 +1,30 @@
+// `tether run`: every component its own process and participant on this machine. It waits
+// for discovery (bounded), starts all of them on one epoch, runs for the deployment's
+// duration and stops everything cleanly; then it writes the same run folder as `tether sim`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/deployment.h"
+
+namespace tether::launch {
+
+struct LaunchOptions {
+  std::string self_exe;     // the tether binary, to start `tether component NAME`
+  std::string deployment;   // the deployment file, as given
+  std::vector<std::string> overrides;
+  std::string resolved_yaml;
+  std::string out;          // empty: runs/<deployment>-<UTC>
+  bool restart = false;     // restart a component that dies (otherwise the run fails)
+  bool quiet = false;
+};
+
+// The six components, in start order.
+extern const char* const kComponents[6];
+
+// Returns the exit code: 0 for a completed run (diverged or not), 1 when a component died
+// or discovery did not complete.
+int run_distributed(const runtime::Deployment& d, const LaunchOptions& o);
+
+}  // namespace tether::launch

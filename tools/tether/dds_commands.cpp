@@ -1,0 +1,89 @@
+#include "dds_commands.h"
+
+#include <signal.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+#include <sstream>
+
+#include "runtime/dds/component_app.h"
+#include "runtime/deployment_loader.h"
+#include "runtime/launch/launcher.h"
+
+namespace tether::cli {
+namespace {
+
+// Loads and validates everything `run` and `component` need, QoS profiles included, before
+// any process or file exists. Errors name the file, line and key; returns false on error.
+bool load(const std::string& path, const std::vector<std::string>& overrides,
+          runtime::Deployment& d, std::string* resolved) {
+  try {
+    d = runtime::load_deployment(path, overrides);
+    if (resolved) {
+      runtime::Source src;
+      std::ostringstream os;
+      os << runtime::load_tree(path, overrides, src);
+      *resolved = os.str();
+    }
+  } catch (const runtime::DeploymentError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return false;
+  }
+  try {
+    dds::check_profiles(dds::profiles_of(d));
+  } catch (const dds::DdsError& e) {
+    // Name the key that chose the profile or file, at its line when the file gave it.
+    const std::string what = e.what();
+    std::string key = "dds.qos_file";
+    if (what.find("participant profile") != std::string::npos) key = "dds.participant_profile";
+    if (what.find("'" + d.dds.periodic_profile + "'") != std::string::npos) key = "dds.periodic_profile";
+    if (what.find("'" + d.dds.event_profile + "'") != std::string::npos) key = "dds.event_profile";
+    const int line = d.dds.line_of(key);
+    std::cerr << "error: " << path << (line ? ":" + std::to_string(line) : "") << ": " << key
+              << ": " << what << "\n";
+    return false;
+  }
+  return true;
+}
+
+void on_stop(int) { dds::ComponentApp::request_stop(); }
+
+}  // namespace
+
+int run_run(const RunOptions& o, const std::string& self_exe) {
+  runtime::Deployment d;
+  std::string resolved;
+  if (!load(o.deployment, o.overrides, d, &resolved)) return 2;
+  launch::LaunchOptions lo;
+  lo.self_exe = self_exe;
+  lo.deployment = o.deployment;
+  lo.overrides = o.overrides;
+  lo.resolved_yaml = resolved;
+  lo.out = o.out;
+  lo.restart = o.restart;
+  lo.quiet = o.quiet;
+  try {
+    return launch::run_distributed(d, lo);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int run_component(const ComponentOptions& o) {
+  runtime::Deployment d;
+  if (!load(o.deployment, o.overrides, d, nullptr)) return 2;
+  struct sigaction sa {};
+  sa.sa_handler = on_stop;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  try {
+    auto app = dds::make_component(o.name, d, o.run_dir);
+    return app->run();
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << o.name << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace tether::cli
