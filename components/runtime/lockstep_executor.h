@@ -27,6 +27,7 @@ struct SimResult {
   std::uint64_t rejected_out_of_order = 0;  // commands devices refused
   std::uint64_t singular_input_holds = 0;   // |det B_R| too small
   std::uint64_t relay_overflows = 0;
+  std::uint64_t ticks_missing = 0;  // run: ticks some component did not record
 };
 
 class LockstepExecutor {

@@ -122,7 +122,8 @@ std::string summary_json(const Deployment& d, const SimResult& r, double wall_ti
      << "    \"stamp_from_future\": " << r.stamp_from_future << ",\n"
      << "    \"commands_rejected_out_of_order\": " << r.rejected_out_of_order << ",\n"
      << "    \"singular_input_holds\": " << r.singular_input_holds << ",\n"
-     << "    \"relay_overflows\": " << r.relay_overflows << "\n"
+     << "    \"relay_overflows\": " << r.relay_overflows << ",\n"
+     << "    \"ticks_missing\": " << r.ticks_missing << "\n"
      << "  }" << extra << "\n"
      << "}\n";
   return os.str();

@@ -98,7 +98,10 @@ int ComponentApp::run() {
                     period_ns);
   const long n = ticks();
   const long health_every = std::max<long>(1, static_cast<long>(0.1 / period_s()));
-  long k = 0;
+  // A component restarted mid-run joins at the current tick instead of replaying the past.
+  const std::int64_t since = monotonic_ns() - loop.epoch_ns();
+  long k = since > 0 ? static_cast<long>(since / period_ns) + 1 : 0;
+  if (k > 0) log_->info("joining the run at tick {}", k);
   bool was_safe = false;
   for (; k <= n && !stop_.load(); ++k) {
     loop.wait(k);

@@ -16,6 +16,7 @@ class Table {
     const std::size_t at = columns_.size() * static_cast<std::size_t>(k);
     if (at + columns_.size() > data_.size()) return nullptr;
     if (k + 1 > used_) used_ = k + 1;
+    if (k < first_) first_ = k;
     return &data_[at];
   }
   bool write_csv(const std::string& path) const {
@@ -25,9 +26,10 @@ class Table {
       std::fprintf(f, "%s%s", c ? "," : "", columns_[c].c_str());
     }
     std::fprintf(f, "\n");
-    for (long k = 0; k < used_; ++k) {
+    for (long k = first_; k < used_; ++k) {
       for (std::size_t c = 0; c < columns_.size(); ++c) {
-        std::fprintf(f, "%s%.10g", c ? "," : "", data_[columns_.size() * static_cast<std::size_t>(k) + c]);
+        std::fprintf(f, "%s%.10g", c ? "," : "",
+                     data_[columns_.size() * static_cast<std::size_t>(k) + c]);
       }
       std::fprintf(f, "\n");
     }
@@ -38,6 +40,7 @@ class Table {
   std::vector<std::string> columns_;
   std::vector<double> data_;
   long used_ = 0;
+  long first_ = 1L << 62;  // a restarted component records from the tick it joined at
 };
 
 }  // namespace tether::dds

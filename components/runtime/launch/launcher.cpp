@@ -27,7 +27,9 @@ const char* const kComponents[6] = {"relay",  "environment", "slave",
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-void on_signal(int) { g_interrupted.store(true); }
+void on_signal(int) {
+  g_interrupted.store(true);
+}
 
 std::int64_t now_ns() {
   timespec ts{};
@@ -109,13 +111,14 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
 
   Children cs;
   for (const char* name : kComponents) {
-    std::vector<std::string> argv = {o.self_exe, "component", name, "--deployment", o.deployment,
-                                     "--run-dir", dir};
+    std::vector<std::string> argv = {o.self_exe,   "component", name, "--deployment",
+                                     o.deployment, "--run-dir", dir};
     for (const auto& s : o.overrides) {
       argv.push_back("--set");
       argv.push_back(s);
     }
-    cs.push_back(std::make_unique<ChildProcess>(name, argv, folder.file(std::string("logs/") + name + ".log")));
+    cs.push_back(std::make_unique<ChildProcess>(name, argv,
+                                                folder.file(std::string("logs/") + name + ".log")));
   }
   const auto wall_start = std::chrono::steady_clock::now();
   for (auto& c : cs) c->start();
@@ -124,7 +127,8 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   std::string failure;
   {
     std::size_t ready = 0;
-    const std::int64_t until = now_ns() + static_cast<std::int64_t>((d.dds.discovery_timeout_s + 5) * 1e9);
+    const std::int64_t until =
+        now_ns() + static_cast<std::int64_t>((d.dds.discovery_timeout_s + 5) * 1e9);
     while (ready < cs.size() && failure.empty()) {
       for (auto& [c, line] : poll_lines(cs, 50)) {
         if (line == "READY") ++ready;
@@ -138,14 +142,17 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
     }
     if (!failure.empty()) {
       stop_all(cs, 2.0);
-      std::cerr << "error: " << d.source_path << ": " << failure << " (logs in the run folder were discarded)\n";
+      std::cerr << "error: " << d.source_path << ": " << failure
+                << " (logs in the run folder were discarded)\n";
       return 1;
     }
   }
   // One epoch for all: a little ahead, so every process is sleeping on it when it comes.
   const std::int64_t epoch = now_ns() + 200'000'000;
   for (auto& c : cs) c->send("START " + std::to_string(epoch));
-  if (log) log->info("{}: {} components running for {} s", d.name, cs.size(), d.duration_s);
+  if (log)
+    log->info("{}: {} components running for {} s from epoch {}", d.name, cs.size(), d.duration_s,
+              epoch);
 
   bool diverged = false;
   double diverged_at = 0.0;
@@ -171,8 +178,8 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
       }
       if (!c->clean_exit()) {
         const double t = static_cast<double>(now_ns() - epoch) * 1e-9;
-        const std::string what = c->name() + " (pid " + std::to_string(c->pid()) + ") died at t = " +
-                                 std::to_string(t) + " s: " + c->how_it_ended();
+        const std::string what = c->name() + " (pid " + std::to_string(c->pid()) +
+                                 ") died at t = " + std::to_string(t) + " s: " + c->how_it_ended();
         if (o.restart && !g_interrupted.load() && !diverged) {
           if (log) log->warn("{}; restarting it", what);
           c->start();
@@ -197,7 +204,8 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
     }
   }
   stop_all(cs, 3.0);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   // A process killed with -9 could not unmap its segments: remove what nobody uses.
   bool killed = false;
   for (auto& c : cs) killed = killed || !c->clean_exit() || c->restarts > 0;
@@ -216,9 +224,10 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   r.diverged = diverged;
   if (diverged) r.diverged_at_s = diverged_at;
   std::ostringstream extra;
-  extra << ",\n  \"epoch_ns\": " << epoch << ",\n  \"failed\": " << (deaths.empty() ? "false" : "true")
-        << ",\n  \"failures\": [";
-  for (std::size_t i = 0; i < deaths.size(); ++i) extra << (i ? ", " : "") << "\"" << deaths[i] << "\"";
+  extra << ",\n  \"epoch_ns\": " << epoch
+        << ",\n  \"failed\": " << (deaths.empty() ? "false" : "true") << ",\n  \"failures\": [";
+  for (std::size_t i = 0; i < deaths.size(); ++i)
+    extra << (i ? ", " : "") << "\"" << deaths[i] << "\"";
   extra << "],\n  \"components\": {";
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const ChildProcess& c = *cs[i];
@@ -227,11 +236,12 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
           << ", \"exit\": \"" << c.how_it_ended() << "\", \"restarts\": " << c.restarts
           << ", \"deadline_misses\": " << member(js, "deadline_misses")
           << ", \"loop_missed_periods\": " << member(js, "loop_missed_periods")
-          << ", \"ticks\": " << member(js, "ticks") << ", \"samples_in\": " << member(js, "samples_in")
+          << ", \"ticks\": " << member(js, "ticks")
+          << ", \"samples_in\": " << member(js, "samples_in")
           << ", \"samples_out\": " << member(js, "samples_out")
           << ", \"max_input_age_ms\": " << member(js, "max_input_age_ms")
-          << ", \"safe_episodes\": " << member(js, "safe_episodes")
-          << ", \"cpu_s\": " << c.cpu_s() << ", \"rss_mb\": " << c.rss_mb() << "}";
+          << ", \"safe_episodes\": " << member(js, "safe_episodes") << ", \"cpu_s\": " << c.cpu_s()
+          << ", \"rss_mb\": " << c.rss_mb() << "}";
   }
   extra << "\n  }";
   const std::string summary = runtime::summary_json(d, r, wall, "run", extra.str());

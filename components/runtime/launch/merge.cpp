@@ -13,12 +13,15 @@
 namespace tether::launch {
 namespace {
 
+// A component's table, indexed by tick (a restarted component has a gap before it joined).
 struct Csv {
   std::map<std::string, std::size_t> col;
-  std::vector<std::vector<double>> rows;
-  double at(std::size_t r, const std::string& c) const {
+  std::map<long, std::vector<double>> rows;
+  bool has(long k) const { return rows.count(k) > 0; }
+  double at(long k, const std::string& c) const {
     const auto it = col.find(c);
-    return it == col.end() || r >= rows.size() ? std::nan("") : rows[r][it->second];
+    const auto r = rows.find(k);
+    return it == col.end() || r == rows.end() ? std::nan("") : r->second[it->second];
   }
 };
 
@@ -38,7 +41,10 @@ Csv read_csv(const std::string& path, bool required) {
     std::vector<double> r;
     std::stringstream ss(line);
     while (std::getline(ss, cell, ',')) r.push_back(std::strtod(cell.c_str(), nullptr));
-    if (r.size() == c.col.size()) c.rows.push_back(std::move(r));
+    if (r.size() == c.col.size() && !r.empty()) {
+      const long k = std::lround(r[0]);
+      c.rows[k] = std::move(r);
+    }
   }
   return c;
 }
@@ -51,13 +57,21 @@ runtime::SimResult merge_run(const runtime::Deployment& d, const std::string& di
   const Csv ctl = read_csv(dir + "/controller.csv", true);
   const Csv op = read_csv(dir + "/operator.csv", false);
   const Csv relay = read_csv(dir + "/relay.csv", false);
-  const std::size_t n = std::min({master.rows.size(), slave.rows.size(), ctl.rows.size()});
+  const long n = std::max({master.rows.empty() ? 0 : master.rows.rbegin()->first + 1,
+                           slave.rows.empty() ? 0 : slave.rows.rbegin()->first + 1,
+                           ctl.rows.empty() ? 0 : ctl.rows.rbegin()->first + 1});
+  bool started = false;
 
   runtime::SimResult res;
   runtime::Recorder rec(dir + "/recording.csv");
   const model::KnownDynamics& kd = d.controller.known;
   model::VirtualTool truth(kd.tool, kd.alpha_f, d.period_s);
-  for (std::size_t k = 0; k < n; ++k) {
+  for (long k = 0; k < n; ++k) {
+    // Ticks a component missed (it was dead) are left out of the recording and the metrics.
+    if (!master.has(k) || !slave.has(k) || !ctl.has(k)) {
+      ++res.ticks_missing;
+      continue;
+    }
     runtime::RecordRow row;
     row.t = master.at(k, "t");
     row.master.x = master.at(k, "x");
@@ -66,7 +80,8 @@ runtime::SimResult merge_run(const runtime::Deployment& d, const std::string& di
     row.slave.x = slave.at(k, "x");
     row.slave.v = slave.at(k, "v");
     row.slave.force = slave.at(k, "force");
-    if (k == 0) {
+    if (!started) {
+      started = true;
       truth.reset(row.master.x, row.master.v, row.master.force, row.slave.force);
     } else {
       truth.step(row.master.force, row.slave.force);
@@ -108,7 +123,7 @@ runtime::SimResult merge_run(const runtime::Deployment& d, const std::string& di
     }
     if (row.slave.force > 0.0 && res.metrics.first_contact_s < 0.0) res.metrics.first_contact_s = t;
     res.simulated_s = t;
-    res.ticks = k + 1;
+    res.ticks = static_cast<std::uint64_t>(k + 1);
   }
   rec.close();
   return res;

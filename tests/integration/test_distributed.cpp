@@ -1,0 +1,295 @@
+// `tether run`: six processes and participants on loopback, each test on its own domain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "model/delay_profile.h"
+#include "model/known_delay.h"
+#include "runtime/lockstep_executor.h"
+#include "support/paper.h"
+#include "support/process.h"
+
+namespace tether {
+namespace {
+namespace fs = std::filesystem;
+
+// Distinct DDS domains, so tests never see each other's participants.
+constexpr int kDomainShortRun = 41;
+constexpr int kDomainPaper = 42;
+constexpr int kDomainKillRestart = 43;
+constexpr int kDomainKill = 44;
+constexpr int kDomainDiverge = 45;
+
+std::string paper_yaml() {
+  return test::source_path("deployment/paper.yaml");
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path p =
+      fs::path(::testing::TempDir()) / ("tether-it-" + std::to_string(getpid()) + "-" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// The number after "key": in the first object that follows `within` (or the whole text).
+double json_number(const std::string& text, const std::string& key,
+                   const std::string& within = "") {
+  std::size_t from = 0;
+  if (!within.empty()) {
+    from = text.find("\"" + within + "\": {");
+    if (from == std::string::npos) return std::nan("");
+  }
+  const auto at = text.find("\"" + key + "\": ", from);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(text.c_str() + at + key.size() + 4, nullptr);
+}
+
+std::set<std::string> shm_files() {
+  std::set<std::string> s;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/dev/shm", ec))
+    s.insert(e.path().filename().string());
+  return s;
+}
+
+TEST(DistributedRun, SixProcessesDiscoverRunAndLeaveNothingBehind) {
+  const fs::path dir = temp_dir("short");
+  const auto shm_before = shm_files();
+  test::Tether run({"run", paper_yaml(), "--quiet", "--out", (dir / "run").string(), "--set",
+                    "duration_s=3", "--set", "dds.domain=" + std::to_string(kDomainShortRun)});
+  ASSERT_EQ(run.wait_exit(60), 0) << run.output();
+  const std::string summary = test::read_text((dir / "run/summary.json").string());
+  EXPECT_NE(summary.find("\"mode\": \"run\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"failed\": false"), std::string::npos) << summary;
+  std::set<double> pids;
+  for (const char* c : {"operator", "master", "slave", "environment", "controller", "relay"}) {
+    const double pid = json_number(summary, "pid", c);
+    ASSERT_TRUE(std::isfinite(pid)) << c;
+    pids.insert(pid);
+    EXPECT_FALSE(test::alive(static_cast<pid_t>(pid))) << c << " left running";
+    for (const char* key :
+         {"deadline_misses", "samples_in", "samples_out", "max_input_age_ms", "cpu_s", "rss_mb"}) {
+      EXPECT_TRUE(std::isfinite(json_number(summary, key, c))) << c << "." << key;
+    }
+    EXPECT_GT(json_number(summary, "rss_mb", c), 1.0) << c;
+  }
+  EXPECT_EQ(pids.size(), 6u) << "each component is its own process";
+  EXPECT_EQ(json_number(summary, "ticks", "controller"), 3001);
+  EXPECT_EQ(test::csv_column((dir / "run/recording.csv").string(), "x_m").size(), 3001u);
+  EXPECT_FALSE(std::isnan(json_number(summary, "rms_xm_minus_xs_m")));
+  // Clean participant deletion: nothing new stays in /dev/shm.
+  std::vector<std::string> left;
+  for (const auto& f : shm_files()) {
+    if (!shm_before.count(f)) left.push_back(f);
+  }
+  EXPECT_TRUE(left.empty()) << left.size() << " new files in /dev/shm, e.g. " << left.front();
+}
+
+// One 40 s run of the paper's scenario serves several checks.
+class PaperRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(temp_dir("paper"));
+    test::Tether run({"run", paper_yaml(), "--quiet", "--out", (*dir_ / "run").string(), "--set",
+                      "dds.domain=" + std::to_string(kDomainPaper)});
+    exit_code_ = run.wait_exit(120);
+    output_ = new std::string(run.output());
+    summary_ = new std::string(test::read_text((*dir_ / "run/summary.json").string()));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete output_;
+    delete summary_;
+  }
+  static std::string recording() { return (*dir_ / "run/recording.csv").string(); }
+  static fs::path* dir_;
+  static int exit_code_;
+  static std::string* output_;
+  static std::string* summary_;
+};
+fs::path* PaperRun::dir_ = nullptr;
+int PaperRun::exit_code_ = -1;
+std::string* PaperRun::output_ = nullptr;
+std::string* PaperRun::summary_ = nullptr;
+
+TEST_F(PaperRun, StaysBoundedAndTracks) {
+  ASSERT_EQ(exit_code_, 0) << *output_;
+  EXPECT_NE(summary_->find("\"diverged\": false"), std::string::npos);
+  EXPECT_LE(json_number(*summary_, "rms_xm_minus_xs_m"), 0.0044);
+  EXPECT_LE(json_number(*summary_, "rms_fh_minus_fe_contact_n"), 0.1);
+  EXPECT_GT(json_number(*summary_, "contact_samples"), 15000);
+}
+
+TEST_F(PaperRun, MeasuredRoundTripFollowsTheImposedProfileWithinOneMillisecond) {
+  ASSERT_EQ(exit_code_, 0) << *output_;
+  const auto t = test::csv_column(recording(), "t");
+  const auto d = test::csv_column(recording(), "d");
+  const auto active = test::csv_column(recording(), "active");
+  ASSERT_EQ(t.size(), d.size());
+  auto rt = std::make_shared<model::CosineDelay>(0.1, 0.1, 20.0, 0.0);
+  const model::KnownDelay imposed(std::make_shared<model::ScaledDelay>(rt, 0.5),
+                                  std::make_shared<model::ScaledDelay>(rt, 0.5));
+  const double phase = 0.5e-3;  // the controller ticks half a period after the devices
+  long n = 0, within = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (active[i] < 0.5) continue;
+    const double treal = t[i] + phase;
+    const double want = treal - imposed.m(treal);
+    ++n;
+    if (std::abs(d[i] - want) <= 1e-3) ++within;
+  }
+  ASSERT_GT(n, 39000);
+  EXPECT_GE(static_cast<double>(within) / static_cast<double>(n), 0.999)
+      << within << " of " << n << " within 1 ms";
+}
+
+TEST_F(PaperRun, DeadlineMissesStayBelowOnePerMilleOfSamples) {
+  ASSERT_EQ(exit_code_, 0) << *output_;
+  for (const char* c : {"master", "slave", "controller", "relay"}) {
+    const double misses = json_number(*summary_, "deadline_misses", c);
+    const double samples = json_number(*summary_, "samples_in", c);
+    EXPECT_LE(misses, 0.001 * samples) << c << ": " << misses << " misses in " << samples;
+  }
+}
+
+TEST_F(PaperRun, AgreesWithTheLockstepSimulator) {
+  ASSERT_EQ(exit_code_, 0) << *output_;
+  // The same deployment in the lockstep simulator.
+  std::vector<double> sim_xm, sim_fe;
+  const runtime::Deployment d = test::paper_deployment();
+  runtime::LockstepExecutor exec(d);
+  exec.run([&](const runtime::RecordRow& r) {
+    sim_xm.push_back(r.master.x);
+    sim_fe.push_back(r.slave.force);
+  });
+  const auto xm = test::csv_column(recording(), "x_m");
+  const auto fe = test::csv_column(recording(), "f_e");
+  ASSERT_EQ(xm.size(), sim_xm.size());
+  double dx = 0.0, df = 0.0;
+  for (std::size_t i = 0; i < xm.size(); ++i) {
+    dx = std::max(dx, std::abs(xm[i] - sim_xm[i]));
+    df = std::max(df, std::abs(fe[i] - sim_fe[i]));
+  }
+  // Tolerance: the hosts differ only in timing. The controller ticks half a period after the
+  // devices, where the simulator has no phase, and the base round trip is 0.5 ms where the
+  // profile is below it; both are below the ±3 ms the Table I gains tolerate without
+  // changing the response (controller-math §11). The master follows the operator's intent,
+  // so its trajectory agrees to well within the tracking error itself (max 11 mm).
+  EXPECT_LE(dx, 2e-3) << "max |x_m(run) - x_m(sim)|";
+  EXPECT_LE(df, 0.5) << "max |f_e(run) - f_e(sim)|";
+}
+
+class Kill : public ::testing::Test {
+ protected:
+  // Starts a run, kills the slave 1.5 s into it, waits for the end.
+  void kill_slave(bool restart, int domain) {
+    dir_ = temp_dir(restart ? "kill-restart" : "kill");
+    std::vector<std::string> args = {"run",
+                                     paper_yaml(),
+                                     "--quiet",
+                                     "--out",
+                                     (dir_ / "run").string(),
+                                     "--set",
+                                     "duration_s=4",
+                                     "--set",
+                                     "dds.participant_profile=loopback_udp",
+                                     "--set",
+                                     "dds.domain=" + std::to_string(domain)};
+    if (restart) args.push_back("--restart");
+    test::Tether run(args);
+    ASSERT_TRUE(run.wait_for("from epoch ", 60)) << run.output();
+    ASSERT_TRUE(run.wait_for("\n", 5));
+    const auto at = run.output().find("from epoch ");
+    const std::int64_t epoch = std::stoll(run.output().substr(at + 11));
+    const auto slaves = test::children_matching(run.pid(), "component slave");
+    ASSERT_EQ(slaves.size(), 1u);
+    // Let the loop run (and the controller become active) before the fault.
+    const std::int64_t at_ns = epoch + 1'500'000'000;
+    timespec ts{at_ns / 1'000'000'000, at_ns % 1'000'000'000};
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+    kill_s_ = static_cast<double>(test::monotonic_ns() - epoch) * 1e-9;
+    ::kill(slaves[0], SIGKILL);
+    exit_code_ = run.wait_exit(60);
+    output_ = run.output();
+    summary_ = test::read_text((dir_ / "run/summary.json").string());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // The first time at or after the kill that a component's table says safe (on real time).
+  double first_safe(const std::string& component, double clock_offset) {
+    const std::string f = (dir_ / "run" / (component + ".csv")).string();
+    const auto t = test::csv_column(f, "t");
+    const auto safe = test::csv_column(f, "safe");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] + clock_offset >= kill_s_ - 1e-3 && safe[i] > 0.5) return t[i] + clock_offset;
+    }
+    return std::nan("");
+  }
+  bool recovered(const std::string& component) {
+    const std::string f = (dir_ / "run" / (component + ".csv")).string();
+    const auto t = test::csv_column(f, "t");
+    const auto safe = test::csv_column(f, "safe");
+    return !t.empty() && t.back() > kill_s_ + 0.5 && safe.back() < 0.5;
+  }
+
+  fs::path dir_;
+  double kill_s_ = 0.0;
+  int exit_code_ = -1;
+  std::string output_;
+  std::string summary_;
+};
+
+TEST_F(Kill, SlaveKilledPutsControllerAndMasterInSafeModeWithinTenMsAndRestartResumes) {
+  kill_slave(true, kDomainKillRestart);
+  ASSERT_EQ(exit_code_, 0) << output_;
+  EXPECT_EQ(json_number(summary_, "restarts", "slave"), 1) << summary_;
+  EXPECT_NE(summary_.find("\"failed\": false"), std::string::npos);
+  const double ctl = first_safe("controller", 0.5e-3);
+  const double mst = first_safe("master", 0.0);
+  ASSERT_TRUE(std::isfinite(ctl)) << "controller never entered safe mode";
+  ASSERT_TRUE(std::isfinite(mst)) << "master never entered safe mode";
+  EXPECT_LE(ctl - kill_s_, 0.010);
+  EXPECT_LE(mst - kill_s_, 0.010);
+  EXPECT_GE(json_number(summary_, "safe_episodes", "controller"), 1);
+  // Data flows again from the restarted slave: both leave safe mode by themselves.
+  EXPECT_TRUE(recovered("controller"));
+  EXPECT_TRUE(recovered("master"));
+  EXPECT_TRUE(recovered("slave"));
+}
+
+TEST_F(Kill, SlaveKilledWithoutRestartFailsTheRunAndSaysWhich) {
+  kill_slave(false, kDomainKill);
+  EXPECT_NE(exit_code_, 0) << output_;
+  EXPECT_NE(output_.find("slave"), std::string::npos);
+  EXPECT_NE(output_.find("signal 9"), std::string::npos) << output_;
+  EXPECT_NE(summary_.find("\"failed\": true"), std::string::npos) << summary_;
+  const double ctl = first_safe("controller", 0.5e-3);
+  ASSERT_TRUE(std::isfinite(ctl));
+  EXPECT_LE(ctl - kill_s_, 0.010);
+  for (const char* c : {"operator", "master", "environment", "controller", "relay"}) {
+    EXPECT_FALSE(test::alive(static_cast<pid_t>(json_number(summary_, "pid", c)))) << c;
+  }
+}
+
+TEST(DistributedRun, ConstantDelayControllerDivergesAndTheRunStopsItself) {
+  const fs::path dir = temp_dir("diverge");
+  const std::int64_t start = test::monotonic_ns();
+  test::Tether run({"run", test::source_path("deployment/paper-constant-delay-200ms.yaml"),
+                    "--quiet", "--out", (dir / "run").string(), "--set",
+                    "dds.domain=" + std::to_string(kDomainDiverge)});
+  ASSERT_EQ(run.wait_exit(60), 0) << run.output();
+  const double wall = static_cast<double>(test::monotonic_ns() - start) * 1e-9;
+  const std::string summary = test::read_text((dir / "run/summary.json").string());
+  EXPECT_NE(summary.find("\"diverged\": true"), std::string::npos) << summary;
+  EXPECT_LT(json_number(summary, "diverged_at_s"), 10.0);
+  EXPECT_LT(wall, 20.0) << "the run stopped itself instead of running its 40 s";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tether
