@@ -36,6 +36,7 @@ relay:
   split: 0.5
 
 controller:
+  profile: paper            # Table I exactly: every gain below, no schedule, period clock
   delay_model: constant     # ref. [1]: m(t) = t - d0
   constant_delay_s: 0.2
   stamps: subsample

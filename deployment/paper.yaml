@@ -35,6 +35,7 @@ relay:
   split: 0.5
 
 controller:
+  profile: paper            # Table I exactly: every gain below, no schedule, period clock
   delay_model: known        # the paper's assumption: the profile above is known
   stamps: subsample
   predictor: two_stack

@@ -1,5 +1,6 @@
 #include "controller/controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/param_error.h"
@@ -61,6 +62,19 @@ void ControllerParams::validate() const {
   require(lo > 1e-6 || hi < -1e-6, "theta_min", lo,
           "bounds of 1/M1 and 1/M2 allow a singular input matrix (det B_R range [" + to_text(lo) +
               ", " + to_text(hi) + "])");
+  if (gains.schedule.enabled) {
+    const model::DelaySchedule& sc = gains.schedule;
+    require_positive(sc.lambda_delay_product, "schedule.lambda_delay_product");
+    require_positive(sc.lambda_min, "schedule.lambda_min");
+    require(sc.lambda_min <= gains.lambda, "schedule.lambda_min", sc.lambda_min,
+            "must be <= lambda (" + to_text(gains.lambda) + "), the schedule's upper end");
+    require_positive(sc.lambda_rate, "schedule.lambda_rate");
+    require_positive(sc.release_s, "schedule.release_s");
+    require_non_negative(sc.rate_weight, "schedule.rate_weight");
+    require_positive(sc.rate_filter_s, "schedule.rate_filter_s");
+    require(sc.omega_min_ratio > 0.0 && sc.omega_min_ratio <= 1.0, "schedule.omega_min_ratio",
+            sc.omega_min_ratio, "must be in (0, 1]");
+  }
   require_positive(max_round_trip_s, "max_round_trip_s");
   if (delay_model == DelayModelKind::kKnown) {
     require(known_delay != nullptr, "known_delay", "none", "delay_model known needs a profile");
@@ -124,14 +138,28 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   if (params_.delay_model == DelayModelKind::kConstant) m_k = t_k - params_.constant_delay_s;
 
   const model::KnownDynamics& kd = params_.known;
+  double advance = -1.0;  // the core's "one period"
   if (!core_.started()) {
     tool_.reset(ms.x, ms.v, ms.force, ss.force);
     core_.start(k);
+    sample_time_ = ss.stamp;
+  } else if (params_.gains.sample_clock) {
+    // The synthesized tool lives on the sample clock too: it advances by the periods the
+    // sample moved on, the forces interpolated across them, and stands still on a stale
+    // sample (it would otherwise drift under a force nobody measured).
+    advance = std::max(0.0, ss.stamp - sample_time_);
+    sample_time_ = std::max(sample_time_, ss.stamp);
+    const long n = std::lround(advance / params_.period_s);
+    const model::Vec2 f0 = tool_.force_prev();
+    for (long i = 1; i <= n; ++i) {
+      const double a = static_cast<double>(i) / static_cast<double>(n);
+      tool_.step(f0(0) + a * (ms.force - f0(0)), f0(1) + a * (ss.force - f0(1)));
+    }
   } else {
     tool_.step(ms.force, ss.force);
   }
   const model::Vec6 X = model::to_state(kd.alpha_p, ms.x, ms.v, ss.x, ss.v, tool_.x(), tool_.v());
-  const model::ControllerStep& s = core_.step(k, X, m_k);
+  const model::ControllerStep& s = core_.step(k, X, m_k, advance);
 
   out.command.f_cs = s.u(0);
   out.command.f_cm = s.u(1);
@@ -148,6 +176,7 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   tm.xhat = s.xhat;
   tm.theta = s.theta;
   tm.y = s.y;
+  tm.lambda = s.lambda;
   out.telemetry = tm;
   return out;
 }

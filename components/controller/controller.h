@@ -52,6 +52,7 @@ struct ControllerTelemetry {
   model::Vec6 xhat = model::Vec6::Zero();  // the prediction X̂(q(t_k))
   model::Theta theta = model::Theta::Zero();
   model::Vec2 y = model::Vec2::Zero();
+  double lambda = 0.0;  // output gain λ used this step (scheduled in the robust profile)
 };
 
 struct ControllerOutput {
@@ -77,6 +78,7 @@ class Controller {
   model::VirtualTool tool_;
   double last_slave_stamp_ = -1e300;
   double last_master_stamp_ = -1e300;
+  double sample_time_ = 0.0;  // p of the newest sample the identification has used
   ControllerTelemetry telemetry_;
 };
 

@@ -44,6 +44,9 @@ AdaptivePredictiveController::AdaptivePredictiveController(const ControllerCoreC
   } else {
     window_ = std::make_unique<DirectWindowProduct>(n);
   }
+  const DelaySchedule& sc = cfg_.gains.schedule;
+  release_gain_ = sc.enabled ? -std::expm1(-cfg_.period_s / sc.release_s) : 0.0;
+  rate_gain_ = sc.enabled ? -std::expm1(-cfg_.period_s / sc.rate_filter_s) : 0.0;
 }
 
 long AdaptivePredictiveController::grid_index(double s) const {
@@ -72,6 +75,13 @@ void AdaptivePredictiveController::start(long k0) {
   }
   piece(k0).Q = piece_start(k0);
   started_ = true;
+  lambda_ = cfg_.gains.lambda;
+  omega_ = cfg_.gains.omega;
+  dbar_ = 0.0;
+  d_prev_ = -1.0;  // no previous round trip yet
+  rate_f_ = 0.0;
+  rbar_ = 0.0;
+  clock_scale_ = 1.0;
   k_first_ = k0;
   k_prev_ = k0 - 1;
   horizon_clamps_ = 0;
@@ -82,8 +92,14 @@ void AdaptivePredictiveController::start(long k0) {
 
 void AdaptivePredictiveController::integrate_interval(double a, double b, long j, long k,
                                                       const Vec6& V) {
-  const double h = b - a;
-  if (!(h > 0.0)) return;  // also keeps slot k untouched at zero delay (§13.5)
+  if (!(b - a > 0.0)) return;  // also keeps slot k untouched at zero delay (§13.5)
+  // On the sample clock the same sub-interval spans Δp/Ts as much model time, and the
+  // first-order hold on X ramps over it correspondingly slower. A stalled sample (scale 0)
+  // leaves X̄ and w where they are: the plant they model did not advance either.
+  const double scale = clock_scale_;
+  if (!(scale > 0.0)) return;
+  const double h = (b - a) * scale;
+  const Vec6 Vs = V / scale;
   const Piece& pj = piece(j);
   const Piece& cur = piece(k - 1);  // θ̂_{k-1}: the estimate w compares against (§13.6)
   Vec6 decay, phi1, phi2;
@@ -93,13 +109,13 @@ void AdaptivePredictiveController::integrate_interval(double a, double b, long j
   Mat6 G = pj.A;
   G.diagonal() -= cfg_.gains.upsilon;
   const Vec6 gx = G * xa + pj.c;
-  const Vec6 gv = G * V;
+  const Vec6 gv = G * Vs;
   xbar_ = decay.cwiseProduct(xbar_) + phi1.cwiseProduct(gx) + phi2.cwiseProduct(gv);
   // w (39): w' = Υ w - [(Â_{k-1} - Â_j) X + (B̂_{k-1} - B̂_j) u_j + b̂_{k-1} - b̂_j].
   const Mat6 Gw = pj.A - cur.A;
   const Vec6 cw = pj.c - (cur.B * pj.u + cur.b);
   const Vec6 wx = Gw * xa + cw;
-  const Vec6 wv = Gw * V;
+  const Vec6 wv = Gw * Vs;
   w_ = decay.cwiseProduct(w_) + phi1.cwiseProduct(wx) + phi2.cwiseProduct(wv);
 }
 
@@ -151,18 +167,19 @@ void AdaptivePredictiveController::predict(long k, long j0, long jm, double m_k,
 }
 
 void AdaptivePredictiveController::control(long k) {
-  const ControllerGains& g = cfg_.gains;
   Piece& pk = piece(k);
   const Vec6& xh = out_.xhat;
   const Vec6& psi = out_.psi;
-  const double lam = g.lambda;
+  const double lam = lambda_;
+  out_.lambda = lam;
+  out_.omega = omega_;
   out_.y << xh(3) + lam * xh(2), xh(5) + lam * xh(4);
   const double inv_qdot = 1.0 / out_.qdot;
   Vec2 v;
   for (int i = 0; i < 2; ++i) {
     const int row = i == 0 ? 3 : 5;
     const double psi_term = psi(row) + lam * psi(row - 1);
-    v(i) = inv_qdot * g.omega(i) * out_.y(i) - pk.A.row(row).dot(xh) - lam * xh(row) - pk.b(row) -
+    v(i) = inv_qdot * omega_(i) * out_.y(i) - pk.A.row(row).dot(xh) - lam * xh(row) - pk.b(row) -
            inv_qdot * psi_term;
   }
   const Mat2 BR = TeleopModel::controlled_rows(pk.B);
@@ -182,9 +199,36 @@ void AdaptivePredictiveController::control(long k) {
   pk.c = pk.B * pk.u + pk.b;
 }
 
-const ControllerStep& AdaptivePredictiveController::step(long k, const Vec6& X, double m_k) {
+void AdaptivePredictiveController::schedule(long k, double m_k) {
+  const DelaySchedule& sc = cfg_.gains.schedule;
+  if (!sc.enabled) return;
+  // Envelope: a rise is taken at once (the safe direction), a fall is forgotten slowly.
+  const double d = t(k) - m_k;
+  dbar_ = d >= dbar_ ? d : dbar_ + release_gain_ * (d - dbar_);
+  const double rate = d_prev_ >= 0.0 ? std::min(std::abs(d - d_prev_) / cfg_.period_s, 1.0) : 0.0;
+  d_prev_ = d;
+  rate_f_ += rate_gain_ * (rate - rate_f_);
+  rbar_ = rate_f_ >= rbar_ ? rate_f_ : rbar_ + release_gain_ * (rate_f_ - rbar_);
+  const double d_eff = dbar_ * (1.0 + sc.rate_weight * rbar_);
+  out_.d_eff = d_eff;
+  const double hi = cfg_.gains.lambda;
+  const double target =
+      d_eff > 0.0 ? std::clamp(sc.lambda_delay_product / d_eff, sc.lambda_min, hi) : hi;
+  const double dmax = sc.lambda_rate * cfg_.period_s;
+  lambda_ += std::clamp(target - lambda_, -dmax, dmax);
+  if (sc.scale_omega) {
+    omega_ = cfg_.gains.omega * std::max(lambda_ / hi, sc.omega_min_ratio);
+  }
+}
+
+const ControllerStep& AdaptivePredictiveController::step(long k, const Vec6& X, double m_k,
+                                                         double sample_advance_s) {
   if (!started_ || k != k_prev_ + 1) std::abort();  // the host owns the tick; never skip one
   const ControllerGains& g = cfg_.gains;
+  clock_scale_ = 1.0;
+  if (g.sample_clock && sample_advance_s >= 0.0) {
+    clock_scale_ = std::isfinite(sample_advance_s) ? sample_advance_s / cfg_.period_s : 0.0;
+  }
   // The ring only covers max_round_trip_s: an older m would read pieces already overwritten.
   if (m_k < t(k) - cfg_.max_round_trip_s) {
     m_k = t(k) - cfg_.max_round_trip_s;
@@ -205,7 +249,7 @@ const ControllerStep& AdaptivePredictiveController::step(long k, const Vec6& X, 
   // Projected adaptation (§3.3): clipping the Euler step is the directional projection.
   const Mat67 Y = model_.regressor(X, piece(jm).u);
   const Theta step = g.gamma.cwiseProduct(Y.transpose() * g.p.cwiseProduct(r));
-  theta_ = project_step(theta_, cfg_.period_s * step, g.theta_min, g.theta_max);
+  theta_ = project_step(theta_, cfg_.period_s * clock_scale_ * step, g.theta_min, g.theta_max);
   Piece& pk = piece(k);
   model_.build(theta_, pk.A, pk.B, pk.b);
 
@@ -225,6 +269,7 @@ const ControllerStep& AdaptivePredictiveController::step(long k, const Vec6& X, 
     out_.q_end = t(k) + (t(k) - m_k);
     out_.qdot = 1.0;
   }
+  schedule(k, m_k);
   control(k);
 
   // Piece k: its σ-frame length is fixed now (§8.1).

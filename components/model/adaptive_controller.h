@@ -14,6 +14,27 @@
 
 namespace tether::model {
 
+// Gains scheduled on the measured round trip (README "Robust configuration"). The output
+// gain λ of (27)-(28) follows λ* = c / d̄, clamped to [lambda_min, λ], where d̄ follows a rise
+// of the round trip at once and a fall with time constant release_s, and λ moves towards λ*
+// at no more than lambda_rate. Ω is scaled by the same factor λ/λ_max (never below
+// omega_min_ratio), so the outer loop slows with the inner one. Off (the default) keeps the
+// paper's constant gains bit for bit.
+struct DelaySchedule {
+  bool enabled = false;
+  double lambda_delay_product = 1.1;  // c [s]: λ d̄ ≤ c, a bound on the loop's delay phase
+  double lambda_min = 2.0;            // keeps the zero dynamics X3' = -λ X3 + y fast enough
+  double lambda_rate = 20.0;          // |dλ/dt| [1/s]: bounds the λ' X3 term that y then sees
+  double release_s = 10.0;            // d̄ forgets a spike this slowly, so spikes do not pump λ
+  // The held round trip mispredicts the horizon by about |ḋ| d (controller-math §4.1), so
+  // the schedule uses d_e = d̄ (1 + rate_weight r̄) with r̄ the envelope (same release) of
+  // |ḋ| low-passed over rate_filter_s, capped at 1 (a stalled m has ḋ = 1).
+  double rate_weight = 3.0;
+  double rate_filter_s = 0.05;
+  bool scale_omega = true;            // Ω_i(t) = Ω_i max(λ/λ_max, omega_min_ratio)
+  double omega_min_ratio = 0.2;
+};
+
 struct ControllerGains {
   Vec2 omega = Vec2::Constant(-50.0);    // diag of Ω (34), negative
   Vec6 upsilon = Vec6::Constant(-50.0);  // diag of Υ (37), negative
@@ -23,6 +44,13 @@ struct ControllerGains {
   Theta theta_min;
   Theta theta_max;
   Theta theta_init;
+  DelaySchedule schedule;
+  // Identification on the sample clock: the observer, w and the adaptation advance by the
+  // sample time the new measurement moved on (Δp), not by the period. The observed state
+  // obeys dX/dp = AX + Bu(m) + b exactly, so the Lyapunov argument (43)-(46) holds in p; on
+  // the period clock it needs ṗ = 1, which a stalled or bunching network breaks. Off keeps
+  // the paper's discretisation bit for bit.
+  bool sample_clock = false;
 };
 
 enum class PredictorKind { kTwoStack, kDirect };
@@ -54,6 +82,9 @@ struct ControllerStep {
   Vec2 u = Vec2::Zero();
   double q_end = 0.0;  // q(t_k): the end of the prediction horizon
   double qdot = 1.0;
+  double lambda = 0.0;  // λ used by the outputs this step (scheduled or constant)
+  double d_eff = 0.0;   // the round trip the schedule acted on
+  Vec2 omega = Vec2::Zero();  // diag Ω used this step
   long j0 = 0;
   bool held = false;  // B_R was near-singular and the previous command was kept
 };
@@ -68,7 +99,9 @@ class AdaptivePredictiveController {
 
   // One step at t_k = k Ts with the observed state X_k and the delay argument m_k (already
   // monotonic; the delay model guarantees that). k must advance by exactly one per call.
-  const ControllerStep& step(long k, const Vec6& X, double m_k);
+  // sample_advance_s: how far the sample time p moved since the previous step (used only
+  // with gains.sample_clock; negative means one period).
+  const ControllerStep& step(long k, const Vec6& X, double m_k, double sample_advance_s = -1.0);
 
   const ControllerStep& last() const { return out_; }
   std::uint64_t held_count() const { return held_count_; }
@@ -99,6 +132,7 @@ class AdaptivePredictiveController {
   void integrate_interval(double a, double b, long j, long k, const Vec6& V);
   void predict(long k, long j0, long jm, double m_k, const Vec6& e);
   void control(long k);
+  void schedule(long k, double m_k);
 
   ControllerCoreConfig cfg_;
   TeleopModel model_;
@@ -113,6 +147,15 @@ class AdaptivePredictiveController {
   Vec6 xbar_ = Vec6::Zero();
   Vec6 w_ = Vec6::Zero();
   Theta theta_ = Theta::Zero();
+  double clock_scale_ = 1.0;  // Δp / Ts for this step's identification
+  double lambda_ = 0.0;       // current λ
+  Vec2 omega_ = Vec2::Zero();  // current diag Ω
+  double dbar_ = 0.0;         // round-trip envelope the schedule uses
+  double release_gain_ = 0.0;
+  double rate_gain_ = 0.0;
+  double d_prev_ = 0.0;
+  double rate_f_ = 0.0;  // |ḋ| low-passed
+  double rbar_ = 0.0;    // its envelope
   ControllerStep out_;
   std::uint64_t held_count_ = 0;
   std::uint64_t horizon_clamps_ = 0;

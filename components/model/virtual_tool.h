@@ -19,6 +19,8 @@ class VirtualTool {
 
   double x() const { return state_(0); }
   double v() const { return state_(1); }
+  // The forces of the last step (the start of the next first-order hold): fh, fe.
+  const Vec2& force_prev() const { return force_prev_; }
 
  private:
   Mat2 phi_;

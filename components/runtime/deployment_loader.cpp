@@ -135,6 +135,29 @@ Eigen::Matrix<double, N, 1> vec(const MapReader& m, const std::string& key) {
   return out;
 }
 
+// Like vec(), with a fallback when the profile supplies defaults; required otherwise.
+template <int N>
+Eigen::Matrix<double, N, 1> vec_or(const MapReader& m, const std::string& key, bool optional,
+                                   const Eigen::Matrix<double, N, 1>& fallback) {
+  if (optional && !m.has(key)) return fallback;
+  return vec<N>(m, key);
+}
+
+// Table I with the Γ, bounds and initial estimate of controller-math §3.3: the values
+// deployment/paper.yaml states, and the robust profile's starting point.
+model::ControllerGains table_one_gains() {
+  model::ControllerGains g;
+  g.omega = model::Vec2::Constant(-50.0);
+  g.upsilon = model::Vec6::Constant(-50.0);
+  g.p = model::Vec6::Constant(10.0);
+  g.lambda = 10.0;
+  g.gamma << 20, 20, 0.2, 60, 3.0e6, 2.0e4, 0.1;
+  g.theta_min << 0, 0.5, 0.3, -20, 0, 0.5, 0.5;
+  g.theta_max << 30, 30, 1.0, 20, 3000, 50, 1.0;
+  g.theta_init << 6.25, 2.5, 0.625, 0, 0, 1, 1;
+  return g;
+}
+
 // Checks a profile the controller relies on over the whole run: non-negative, and rising
 // slower than time (dd/dt < 1, the paper's (16)); names the time where it fails.
 void check_profile(const MapReader& where, const std::string& key, const DelayProfile& p,
@@ -295,20 +318,48 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
     c.period_s = d.period_s;
     c.known.master = d.master.device;
     c.known.slave = d.slave.device;
-    const MapReader tool = m.map("tool");
-    c.known.tool = parse_impedance(tool);
-    tool.finish();
+    // The profile only chooses defaults; every key it fills can still be given. `paper`
+    // states every gain explicitly (Table I is the experiment, nothing hidden); `robust`,
+    // the default, fills in Table I plus the delay schedule and the sample clock (README,
+    // "Robust configuration").
+    const bool robust = m.choice("profile", {"paper", "robust"}, "robust") == "robust";
+    const model::ControllerGains table1 = table_one_gains();
+    if (robust && !m.has("tool")) {
+      c.known.tool = {1.0, 1.0, 1.0};
+    } else {
+      const MapReader tool = m.map("tool");
+      c.known.tool = parse_impedance(tool);
+      tool.finish();
+    }
     c.known.alpha_p = m.number_or("alpha_p", 1.0);
     c.known.alpha_f = m.number_or("alpha_f", 1.0);
-    c.gains.omega = vec<2>(m, "omega");
-    c.gains.upsilon = vec<6>(m, "upsilon");
-    c.gains.p = vec<6>(m, "p");
-    c.gains.lambda = m.number("lambda");
-    c.gains.gamma = vec<7>(m, "gamma");
-    c.gains.theta_min = vec<7>(m, "theta_min");
-    c.gains.theta_max = vec<7>(m, "theta_max");
-    c.gains.theta_init = vec<7>(m, "theta_init");
-    const std::string kind = m.choice("delay_model", {"known", "measured", "constant"}, "known");
+    c.gains.omega = vec_or<2>(m, "omega", robust, table1.omega);
+    c.gains.upsilon = vec_or<6>(m, "upsilon", robust, table1.upsilon);
+    c.gains.p = vec_or<6>(m, "p", robust, table1.p);
+    c.gains.lambda = robust ? m.number_or("lambda", table1.lambda) : m.number("lambda");
+    c.gains.gamma = vec_or<7>(m, "gamma", robust, table1.gamma);
+    c.gains.theta_min = vec_or<7>(m, "theta_min", robust, table1.theta_min);
+    c.gains.theta_max = vec_or<7>(m, "theta_max", robust, table1.theta_max);
+    c.gains.theta_init = vec_or<7>(m, "theta_init", robust, table1.theta_init);
+    c.gains.schedule.enabled = robust;
+    if (m.has("schedule")) {
+      const MapReader sm = m.map("schedule");
+      model::DelaySchedule& sc = c.gains.schedule;
+      sc.enabled = sm.boolean_or("enabled", true);
+      sc.lambda_delay_product = sm.number_or("lambda_delay_product", sc.lambda_delay_product);
+      sc.lambda_min = sm.number_or("lambda_min", sc.lambda_min);
+      sc.lambda_rate = sm.number_or("lambda_rate", sc.lambda_rate);
+      sc.release_s = sm.number_or("release_s", sc.release_s);
+      sc.rate_weight = sm.number_or("rate_weight", sc.rate_weight);
+      sc.rate_filter_s = sm.number_or("rate_filter_s", sc.rate_filter_s);
+      sc.scale_omega = sm.boolean_or("scale_omega", sc.scale_omega);
+      sc.omega_min_ratio = sm.number_or("omega_min_ratio", sc.omega_min_ratio);
+      sm.finish();
+    }
+    c.gains.sample_clock = m.boolean_or("sample_clock", robust);
+    // Robust runs on what it can measure: the echoed stamps, the round trip held (§4.1).
+    const std::string kind =
+        m.choice("delay_model", {"known", "measured", "constant"}, robust ? "measured" : "known");
     c.delay_model = kind == "known"      ? DelayModelKind::kKnown
                     : kind == "measured" ? DelayModelKind::kMeasured
                                          : DelayModelKind::kConstant;
