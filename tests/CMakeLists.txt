@@ -31,6 +31,7 @@ target_sources(tether-scenario-tests PRIVATE
   scenario/test_paper_scenario.cpp
   scenario/test_lockstep_determinism.cpp
   scenario/test_stamped_delay.cpp
+  scenario/test_robust_scenarios.cpp
 )
 
 # Allocation counting replaces the global operator new: it gets a binary of its own.

@@ -70,6 +70,21 @@ TEST(NoAllocation, WholeLockstepTickAllocatesNothingInSteadyState) {
   EXPECT_EQ(at_25s, at_1s);
 }
 
+TEST(NoAllocation, RobustProfileOnARealTraceAllocatesNothingInSteadyState) {
+  // The schedule, the sample clock and the tool's catch-up steps after a stall, together.
+  const runtime::Deployment d = runtime::load_deployment(
+      test::source_path("deployment/trace-fibre-repeater.yaml"), {"duration_s=25"});
+  long at_1s = -1, at_25s = -1;
+  runtime::LockstepExecutor exec(d);
+  exec.run([&](const runtime::RecordRow& r) {
+    if (std::abs(r.t - 1.0) < 1e-9) at_1s = g_allocations.load();
+    if (std::abs(r.t - 25.0) < 1e-9) at_25s = g_allocations.load();
+  });
+  ASSERT_GE(at_1s, 0);
+  ASSERT_GE(at_25s, 0);
+  EXPECT_EQ(at_25s, at_1s);
+}
+
 TEST(NoAllocation, CounterSeesAllocations) {
   const long before = g_allocations.load();
   auto* p = new std::vector<int>(10);
