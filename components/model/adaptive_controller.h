@@ -31,7 +31,7 @@ struct DelaySchedule {
   // |ḋ| low-passed over rate_filter_s, capped at 1 (a stalled m has ḋ = 1).
   double rate_weight = 3.0;
   double rate_filter_s = 0.05;
-  bool scale_omega = true;            // Ω_i(t) = Ω_i max(λ/λ_max, omega_min_ratio)
+  bool scale_omega = true;  // Ω_i(t) = Ω_i max(λ/λ_max, omega_min_ratio)
   double omega_min_ratio = 0.2;
 };
 
@@ -82,8 +82,8 @@ struct ControllerStep {
   Vec2 u = Vec2::Zero();
   double q_end = 0.0;  // q(t_k): the end of the prediction horizon
   double qdot = 1.0;
-  double lambda = 0.0;  // λ used by the outputs this step (scheduled or constant)
-  double d_eff = 0.0;   // the round trip the schedule acted on
+  double lambda = 0.0;        // λ used by the outputs this step (scheduled or constant)
+  double d_eff = 0.0;         // the round trip the schedule acted on
   Vec2 omega = Vec2::Zero();  // diag Ω used this step
   long j0 = 0;
   bool held = false;  // B_R was near-singular and the previous command was kept
@@ -147,10 +147,10 @@ class AdaptivePredictiveController {
   Vec6 xbar_ = Vec6::Zero();
   Vec6 w_ = Vec6::Zero();
   Theta theta_ = Theta::Zero();
-  double clock_scale_ = 1.0;  // Δp / Ts for this step's identification
-  double lambda_ = 0.0;       // current λ
+  double clock_scale_ = 1.0;   // Δp / Ts for this step's identification
+  double lambda_ = 0.0;        // current λ
   Vec2 omega_ = Vec2::Zero();  // current diag Ω
-  double dbar_ = 0.0;         // round-trip envelope the schedule uses
+  double dbar_ = 0.0;          // round-trip envelope the schedule uses
   double release_gain_ = 0.0;
   double rate_gain_ = 0.0;
   double d_prev_ = 0.0;

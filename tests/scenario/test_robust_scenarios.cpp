@@ -20,13 +20,15 @@ runtime::SimResult simulate(const std::string& file, const std::vector<std::stri
 }
 
 // Table I on the same scenario: the paper's gains, no schedule, period clock.
-const std::vector<std::string> kTableOne = {
-    "controller.profile=paper",     "controller.omega=[-50, -50]",
-    "controller.upsilon=[-50, -50, -50, -50, -50, -50]", "controller.p=[10, 10, 10, 10, 10, 10]",
-    "controller.lambda=10",         "controller.gamma=[20, 20, 0.2, 60, 3.0e6, 2.0e4, 0.1]",
-    "controller.theta_min=[0, 0.5, 0.3, -20, 0, 0.5, 0.5]",
-    "controller.theta_max=[30, 30, 1.0, 20, 3000, 50, 1.0]",
-    "controller.theta_init=[6.25, 2.5, 0.625, 0, 0, 1, 1]"};
+const std::vector<std::string> kTableOne = {"controller.profile=paper",
+                                            "controller.omega=[-50, -50]",
+                                            "controller.upsilon=[-50, -50, -50, -50, -50, -50]",
+                                            "controller.p=[10, 10, 10, 10, 10, 10]",
+                                            "controller.lambda=10",
+                                            "controller.gamma=[20, 20, 0.2, 60, 3.0e6, 2.0e4, 0.1]",
+                                            "controller.theta_min=[0, 0.5, 0.3, -20, 0, 0.5, 0.5]",
+                                            "controller.theta_max=[30, 30, 1.0, 20, 3000, 50, 1.0]",
+                                            "controller.theta_init=[6.25, 2.5, 0.625, 0, 0, 1, 1]"};
 
 TEST(RobustProfile, PaperScenarioTracksWithinThePaperBounds) {
   const runtime::SimResult r = simulate(
@@ -77,9 +79,9 @@ TEST(RobustProfile, PaperProfileIgnoresTheRobustDefaults) {
   // profile: paper must stay exactly Table I: the schedule and the sample clock are off, so a
   // robust key that is absent changes nothing, and paper.yaml reproduces its reference run.
   const runtime::SimResult a = simulate("deployment/paper.yaml", {"duration_s=3"});
-  const runtime::SimResult b =
-      simulate("deployment/paper.yaml",
-               {"duration_s=3", "controller.sample_clock=false", "controller.schedule.enabled=false"});
+  const runtime::SimResult b = simulate(
+      "deployment/paper.yaml",
+      {"duration_s=3", "controller.sample_clock=false", "controller.schedule.enabled=false"});
   EXPECT_EQ(a.metrics.xm_minus_xs.rms(), b.metrics.xm_minus_xs.rms());
   EXPECT_EQ(a.metrics.xm_minus_xt.max(), b.metrics.xm_minus_xt.max());
 }
