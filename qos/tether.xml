@@ -68,9 +68,27 @@
       </rtps>
     </participant>
 
+    <!-- Loopback over shared memory only: one host, no socket at all. Each sample is sent
+         once (SHM + UDP sends best-effort samples on both). -->
+    <participant profile_name="loopback_shm">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>shm</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- Periodic state, force and command topics at 1 kHz: best effort, keep last 1. The
-         deadline is 3 periods: 2.9.1 rounds the deadline timer down to whole milliseconds, and
-         2 ms gave 3-7 % false misses at 1 kHz. Liveliness is automatic with a 100 ms lease. -->
+         deadline is 3 periods in effect: 2.9.1 rounds the deadline timer down to whole
+         milliseconds, so 4 ms acts as about 3 ms (2 ms gave 3-7 % false misses at 1 kHz).
+         Liveliness is automatic with a 100 ms lease. -->
     <data_writer profile_name="periodic">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -78,7 +96,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>3000000</nanosec></period></deadline>
+        <deadline><period><sec>0</sec><nanosec>4000000</nanosec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
@@ -93,7 +111,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>3000000</nanosec></period></deadline>
+        <deadline><period><sec>0</sec><nanosec>4000000</nanosec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>

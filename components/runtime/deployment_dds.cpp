@@ -25,7 +25,9 @@ const std::size_t kTopicRoleCount = sizeof(kTopicRoles) / sizeof(kTopicRoles[0])
 
 namespace {
 
-int line(const YAML::Node& n) { return n.IsDefined() ? n.Mark().line + 1 : 0; }
+int line(const YAML::Node& n) {
+  return n.IsDefined() ? n.Mark().line + 1 : 0;
+}
 
 }  // namespace
 
@@ -36,8 +38,12 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
   for (const auto& r : kTopicRoles) s.topics.emplace_back(r.role, r.default_name);
   if (top.has("dds")) {
     const MapReader m = top.map("dds");
+    // Line of each key, or -1 when --set gave it (errors then name the --set).
     auto note = [&](const std::string& key) {
-      if (m.has(key)) s.lines.emplace_back("dds." + key, line(m.yaml()[key]));
+      if (!m.has(key)) return;
+      const bool set =
+          top.source().overridden.count("dds." + key) || top.source().overridden.count("dds");
+      s.lines.emplace_back("dds." + key, set ? -1 : line(m.yaml()[key]));
     };
     for (const char* k : {"qos_file", "participant_profile", "periodic_profile", "event_profile"})
       note(k);

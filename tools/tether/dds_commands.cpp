@@ -36,17 +36,20 @@ bool load(const std::string& path, const std::vector<std::string>& overrides,
     const std::string what = e.what();
     std::string key = "dds.qos_file";
     if (what.find("participant profile") != std::string::npos) key = "dds.participant_profile";
-    if (what.find("'" + d.dds.periodic_profile + "'") != std::string::npos) key = "dds.periodic_profile";
+    if (what.find("'" + d.dds.periodic_profile + "'") != std::string::npos)
+      key = "dds.periodic_profile";
     if (what.find("'" + d.dds.event_profile + "'") != std::string::npos) key = "dds.event_profile";
     const int line = d.dds.line_of(key);
-    std::cerr << "error: " << path << (line ? ":" + std::to_string(line) : "") << ": " << key
-              << ": " << what << "\n";
+    const std::string where = line > 0 ? ":" + std::to_string(line) : line < 0 ? ": --set" : "";
+    std::cerr << "error: " << path << where << ": " << key << ": " << what << "\n";
     return false;
   }
   return true;
 }
 
-void on_stop(int) { dds::ComponentApp::request_stop(); }
+void on_stop(int) {
+  dds::ComponentApp::request_stop();
+}
 
 }  // namespace
 

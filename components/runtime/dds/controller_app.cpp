@@ -4,6 +4,11 @@
 
 #include "runtime/dds/convert.h"
 
+namespace {
+// Safe-mode episodes longer than this restart the controller core on recovery.
+constexpr double kRestartAfter_s = 0.05;
+}  // namespace
+
 namespace tether::dds {
 
 ControllerApp::ControllerApp(const runtime::Deployment& d, const std::string& run_dir)
@@ -16,9 +21,28 @@ ControllerApp::ControllerApp(const runtime::Deployment& d, const std::string& ru
       command_out_(ctx(), topic("command"), periodic()),
       telemetry_out_(ctx(), topic("telemetry"), periodic()),
       safe_(logger()),
-      table_({"k", "t", "active", "safe", "f_cs", "f_cm", "d", "m", "q", "dq_dt", "dd_dt",
-              "delay_margin", "delay_model_error", "theta1", "theta2", "theta3", "theta4",
-              "theta5", "theta6", "theta7", "y1", "y2"},
+      table_({"k",
+              "t",
+              "active",
+              "safe",
+              "f_cs",
+              "f_cm",
+              "d",
+              "m",
+              "q",
+              "dq_dt",
+              "dd_dt",
+              "delay_margin",
+              "delay_model_error",
+              "theta1",
+              "theta2",
+              "theta3",
+              "theta4",
+              "theta5",
+              "theta6",
+              "theta7",
+              "y1",
+              "y2"},
              ticks()) {}
 
 bool ControllerApp::matched() const {
@@ -55,31 +79,43 @@ void ControllerApp::tick(long k, double t) {
   if (fs) slave_ = from_wire(slave_delayed_.latest());
 
   const char* why = unsafe_reason();
+  const bool was_safe = safe_.safe();
   const bool safe = safe_.update(why != nullptr, t, why ? why : "");
-  CommandSample cmd;
-  ControllerTelemetry tm;
-  std::uint8_t mode = 0;
-  if (safe) {
+  if (safe && !was_safe) safe_since_ = t;
+  // A short episode (a stalled producer) keeps the core running on held inputs, as through
+  // any gap. A long one (a device died) freezes it: the commands in flight stop meaning
+  // anything, so on recovery it restarts from the new measurements, keeping what it learnt.
+  if (safe && t - safe_since_ >= kRestartAfter_s) frozen_ = true;
+  if (!safe && was_safe && frozen_) {
     controller_.suspend();
-    cmd.seq = static_cast<std::uint64_t>(k);
-    cmd.sent_at = t;
-    mode = 2;
-  } else {
+    frozen_ = false;
+  }
+  ControllerTelemetry tm;
+  CommandSample cmd;
+  cmd.seq = static_cast<std::uint64_t>(k);
+  cmd.sent_at = t;
+  if (!frozen_) {
     const ControllerOutput out =
         controller_.step(k, {master_delayed_.has_data() ? &master_ : nullptr,
                              slave_delayed_.has_data() ? &slave_ : nullptr});
     cmd = out.command;
     tm = out.telemetry;
-    mode = tm.active ? 1 : 0;
+  }
+  std::uint8_t mode = safe ? 2 : (tm.active ? 1 : 0);
+  if (!diverged_) {
     const runtime::DivergenceLimits& lim = deployment().divergence;
     const bool finite = std::isfinite(cmd.f_cm) && std::isfinite(cmd.f_cs);
-    if (!finite || std::abs(cmd.f_cm) > lim.max_command_n || std::abs(cmd.f_cs) > lim.max_command_n ||
-        std::abs(master_.x) > lim.max_position_m || std::abs(slave_.x) > lim.max_position_m) {
+    if (!finite || std::abs(cmd.f_cm) > lim.max_command_n ||
+        std::abs(cmd.f_cs) > lim.max_command_n || std::abs(master_.x) > lim.max_position_m ||
+        std::abs(slave_.x) > lim.max_position_m) {
       diverged_ = true;
       say("DIVERGED " + std::to_string(t));
-      cmd.f_cm = cmd.f_cs = 0.0;
-      mode = 2;
     }
+  }
+  if (diverged_ || safe) {
+    // Devices in safe mode ignore commands; these say so and carry no force anyway.
+    cmd.f_cm = cmd.f_cs = 0.0;
+    mode = 2;
   }
   to_wire(cmd, mode == 2 ? 1 : 0, command_msg_);
   command_out_.write(command_msg_);
@@ -87,10 +123,28 @@ void ControllerApp::tick(long k, double t) {
   telemetry_out_.write(telemetry_msg_);
   count_out(2);
   if (double* r = table_.row(k)) {
-    const double v[] = {static_cast<double>(k), t, tm.active ? 1.0 : 0.0, safe ? 1.0 : 0.0,
-                        cmd.f_cs, cmd.f_cm, tm.d, tm.m, tm.q, tm.qdot, tm.dd_dt, tm.margin,
-                        tm.model_error, tm.theta(0), tm.theta(1), tm.theta(2), tm.theta(3),
-                        tm.theta(4), tm.theta(5), tm.theta(6), tm.y(0), tm.y(1)};
+    const double v[] = {static_cast<double>(k),
+                        t,
+                        tm.active ? 1.0 : 0.0,
+                        safe ? 1.0 : 0.0,
+                        cmd.f_cs,
+                        cmd.f_cm,
+                        tm.d,
+                        tm.m,
+                        tm.q,
+                        tm.qdot,
+                        tm.dd_dt,
+                        tm.margin,
+                        tm.model_error,
+                        tm.theta(0),
+                        tm.theta(1),
+                        tm.theta(2),
+                        tm.theta(3),
+                        tm.theta(4),
+                        tm.theta(5),
+                        tm.theta(6),
+                        tm.y(0),
+                        tm.y(1)};
     std::copy(std::begin(v), std::end(v), r);
   }
 }

@@ -28,7 +28,8 @@ class ControllerApp final : public ComponentApp {
   StateReader master_raw_;
   StateReader slave_raw_;
   CommandWriter command_out_;
-  Writer<tether_msgs::ControllerTelemetry, tether_msgs::ControllerTelemetryPubSubType> telemetry_out_;
+  Writer<tether_msgs::ControllerTelemetry, tether_msgs::ControllerTelemetryPubSubType>
+      telemetry_out_;
   tether_msgs::Command command_msg_;
   tether_msgs::ControllerTelemetry telemetry_msg_;
   InputAge ages_[4];  // master delayed, slave delayed, master raw, slave raw
@@ -36,6 +37,8 @@ class ControllerApp final : public ComponentApp {
   DeviceSample master_;
   DeviceSample slave_;
   bool diverged_ = false;
+  bool frozen_ = false;
+  double safe_since_ = 0.0;
   Table table_;
 };
 

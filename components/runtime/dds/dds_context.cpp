@@ -1,10 +1,10 @@
 #include "runtime/dds/dds_context.h"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastrtps/attributes/ParticipantAttributes.h>
 #include <fastrtps/attributes/PublisherAttributes.h>
 #include <fastrtps/attributes/SubscriberAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <filesystem>
 #include <mutex>
@@ -38,7 +38,7 @@ void check_profiles(const DdsProfiles& p) {
   eprosima::fastrtps::ParticipantAttributes pa;
   if (xml::XMLProfileManager::fillParticipantAttributes(p.participant_profile, pa, false) !=
       xml::XMLP_ret::XML_OK) {
-    throw DdsError(p.qos_file + ": no participant profile '" + p.participant_profile + "'");
+    throw DdsError(p.qos_file + ": no such participant profile '" + p.participant_profile + "'");
   }
   for (const std::string& name : {p.periodic_profile, p.event_profile}) {
     eprosima::fastrtps::PublisherAttributes w;
@@ -46,8 +46,7 @@ void check_profiles(const DdsProfiles& p) {
     if (xml::XMLProfileManager::fillPublisherAttributes(name, w, false) != xml::XMLP_ret::XML_OK) {
       throw DdsError(p.qos_file + ": no data_writer profile '" + name + "'");
     }
-    if (xml::XMLProfileManager::fillSubscriberAttributes(name, r, false) !=
-        xml::XMLP_ret::XML_OK) {
+    if (xml::XMLProfileManager::fillSubscriberAttributes(name, r, false) != xml::XMLP_ret::XML_OK) {
       throw DdsError(p.qos_file + ": no data_reader profile '" + name + "'");
     }
   }
@@ -70,7 +69,9 @@ DdsContext::DdsContext(const DdsProfiles& profiles, const std::string& participa
   if (!publisher_ || !subscriber_) throw DdsError("cannot create publisher/subscriber");
 }
 
-DdsContext::~DdsContext() { shutdown(); }
+DdsContext::~DdsContext() {
+  shutdown();
+}
 
 void DdsContext::shutdown() {
   if (participant_) {
