@@ -31,7 +31,7 @@ struct DdsSettings {
   int domain = 0;
   double discovery_timeout_s = 10.0;
   // Safety: an input older than this puts the affected side in safe mode.
-  double max_input_age_s = 0.005;
+  double max_input_age_s = 0.006;
   double relay_rate_hz = 2000.0;
   // The controller ticks this fraction of a period after the devices, so a fresh sample is
   // there when it wakes and its command reaches the devices before their next tick.
