@@ -58,5 +58,9 @@ target_include_directories(tether-integration-tests PRIVATE ${CMAKE_CURRENT_SOUR
 add_dependencies(tether-integration-tests tether)
 target_compile_definitions(tether-integration-tests PRIVATE
   TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TETHER_BIN="$<TARGET_FILE:tether>")
-gtest_discover_tests(tether-integration-tests DISCOVERY_TIMEOUT 60
-  PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+# One ctest entry per suite, so the 40 s paper run (one SetUpTestSuite) happens once.
+foreach(suite DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun)
+  string(REPLACE "/" "." name "integration.${suite}")
+  add_test(NAME ${name} COMMAND tether-integration-tests --gtest_filter=${suite}.*)
+  set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+endforeach()

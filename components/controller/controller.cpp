@@ -175,6 +175,7 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   tm.margin = 1.0 - tm.dd_dt;
   tm.model_error = had_estimate ? m_measured - m_pred : 0.0;
   tm.X = X;
+  tm.sample_stamp = ss.stamp;
   tm.xhat = s.xhat;
   tm.theta = s.theta;
   tm.y = s.y;

@@ -45,9 +45,10 @@ struct ControllerTelemetry {
   double m = 0.0;       // m_k used by the controller
   double q = 0.0;       // q(t_k): the end of the prediction horizon
   double qdot = 1.0;
-  double dd_dt = 0.0;        // measured rate of the round trip
-  double margin = 1.0;       // 1 - dd/dt: the paper needs it > 0 (16)
-  double model_error = 0.0;  // measured m - the delay model's own prediction of it
+  double dd_dt = 0.0;         // measured rate of the round trip
+  double margin = 1.0;        // 1 - dd/dt: the paper needs it > 0 (16)
+  double model_error = 0.0;   // measured m - the delay model's own prediction of it
+  double sample_stamp = 0.0;  // when the slave sample behind m was taken (device clock)
   model::Vec6 X = model::Vec6::Zero();
   model::Vec6 xhat = model::Vec6::Zero();  // the prediction X̂(q(t_k))
   model::Theta theta = model::Theta::Zero();

@@ -27,12 +27,17 @@ struct DdsSettings {
   std::string qos_file;  // absolute, resolved against the deployment file
   std::string participant_profile = "loopback";
   std::string periodic_profile = "periodic";
+  std::string delayed_profile = "delayed";  // the relay's delayed copies
   std::string event_profile = "event";
   int domain = 0;
   double discovery_timeout_s = 10.0;
   // Safety: an input older than this puts the affected side in safe mode.
   double max_input_age_s = 0.006;
   double relay_rate_hz = 2000.0;
+  // SCHED_FIFO priority of each component's loop thread (0: leave it to the default
+  // scheduler). Without it a 2-core machine running six 1 kHz loops deschedules them for
+  // milliseconds now and then. Refused (not root, no CAP_SYS_NICE): logged, the run goes on.
+  int realtime_priority = 20;
   // The controller ticks this fraction of a period after the devices, so a fresh sample is
   // there when it wakes and its command reaches the devices before their next tick.
   double controller_phase = 0.5;

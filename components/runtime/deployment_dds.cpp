@@ -45,7 +45,8 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
           top.source().overridden.count("dds." + key) || top.source().overridden.count("dds");
       s.lines.emplace_back("dds." + key, set ? -1 : line(m.yaml()[key]));
     };
-    for (const char* k : {"qos_file", "participant_profile", "periodic_profile", "event_profile"})
+    for (const char* k : {"qos_file", "participant_profile", "periodic_profile", "delayed_profile",
+                          "event_profile"})
       note(k);
     if (m.has("qos_file")) {
       const fs::path p(m.text("qos_file"));
@@ -53,6 +54,7 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
     }
     s.participant_profile = m.text_or("participant_profile", s.participant_profile);
     s.periodic_profile = m.text_or("periodic_profile", s.periodic_profile);
+    s.delayed_profile = m.text_or("delayed_profile", s.delayed_profile);
     s.event_profile = m.text_or("event_profile", s.event_profile);
     const double domain = m.number_or("domain", 0);
     if (domain < 0 || domain > 232 || domain != static_cast<int>(domain)) {
@@ -67,6 +69,11 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
     if (!(s.relay_rate_hz >= 1000 && s.relay_rate_hz <= 20000)) {
       m.fail("relay_rate_hz", "must be in [1000, 20000] (got " + to_text(s.relay_rate_hz) + ")");
     }
+    const double prio = m.number_or("realtime_priority", s.realtime_priority);
+    if (!(prio >= 0 && prio <= 99 && prio == static_cast<int>(prio))) {
+      m.fail("realtime_priority", "must be a whole number in [0, 99] (got " + to_text(prio) + ")");
+    }
+    s.realtime_priority = static_cast<int>(prio);
     s.controller_phase = m.number_or("controller_phase", s.controller_phase);
     if (!(s.controller_phase >= 0 && s.controller_phase < 1)) {
       m.fail("controller_phase", "must be in [0, 1) (got " + to_text(s.controller_phase) + ")");

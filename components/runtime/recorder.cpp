@@ -9,7 +9,7 @@ namespace tether::runtime {
 const char* Recorder::header() {
   return "t,x_m,v_m,x_s,v_s,x_t,v_t,f_h,f_e,fh_star,f_cm,f_cs,d,m,q,dq_dt,dd_dt,delay_margin,"
          "delay_model_error,tau1,tau2,theta1,theta2,theta3,theta4,theta5,theta6,theta7,y1,y2,"
-         "active";
+         "active,sample_stamp";
 }
 
 Recorder::Recorder(const std::string& path) : path_(path) {
@@ -28,12 +28,12 @@ void Recorder::write(const RecordRow& r) {
   std::fprintf(f_,
                "%.6f,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
                "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-               "%.10g,%.10g,%.10g,%d\n",
+               "%.10g,%.10g,%.10g,%d,%.10g\n",
                r.t, r.master.x, r.master.v, r.slave.x, r.slave.v, r.xt, r.vt, r.master.force,
                r.slave.force, r.fh_star, r.command.f_cm, r.command.f_cs, tm.d, tm.m, tm.q, tm.qdot,
                tm.dd_dt, tm.margin, tm.model_error, r.tau1, r.tau2, tm.theta(0), tm.theta(1),
                tm.theta(2), tm.theta(3), tm.theta(4), tm.theta(5), tm.theta(6), tm.y(0), tm.y(1),
-               tm.active ? 1 : 0);
+               tm.active ? 1 : 0, tm.sample_stamp);
 }
 
 void Recorder::close() {

@@ -125,27 +125,31 @@ TEST_F(PaperRun, StaysBoundedAndTracks) {
   EXPECT_GT(json_number(*summary_, "contact_samples"), 15000);
 }
 
-TEST_F(PaperRun, MeasuredRoundTripFollowsTheImposedProfileWithinOneMillisecond) {
+TEST_F(PaperRun, MeasuredMIsTheImposedMOfTheSampleUsedWithinOneMillisecond) {
   ASSERT_EQ(exit_code_, 0) << *output_;
-  const auto t = test::csv_column(recording(), "t");
-  const auto d = test::csv_column(recording(), "d");
+  // The relay imposes tau1 on every command, so the command acting when the sample was taken
+  // at p was generated at c(p) = p - tau1(p): that is the m the controller should measure
+  // from the echoed stamps, on its own clock (half a period behind the devices').
+  const auto m = test::csv_column(recording(), "m");
+  const auto p = test::csv_column(recording(), "sample_stamp");
   const auto active = test::csv_column(recording(), "active");
-  ASSERT_EQ(t.size(), d.size());
+  ASSERT_EQ(m.size(), p.size());
   auto rt = std::make_shared<model::CosineDelay>(0.1, 0.1, 20.0, 0.0);
   const model::KnownDelay imposed(std::make_shared<model::ScaledDelay>(rt, 0.5),
                                   std::make_shared<model::ScaledDelay>(rt, 0.5));
-  const double phase = 0.5e-3;  // the controller ticks half a period after the devices
+  const double phase = 0.5e-3;
   long n = 0, within = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < m.size(); ++i) {
     if (active[i] < 0.5) continue;
-    const double treal = t[i] + phase;
-    const double want = treal - imposed.m(treal);
+    const double err = std::abs(m[i] + phase - imposed.c(p[i]));
+    worst = std::max(worst, err);
     ++n;
-    if (std::abs(d[i] - want) <= 1e-3) ++within;
+    if (err <= 1e-3) ++within;
   }
   ASSERT_GT(n, 39000);
   EXPECT_GE(static_cast<double>(within) / static_cast<double>(n), 0.999)
-      << within << " of " << n << " within 1 ms";
+      << within << " of " << n << " within 1 ms; worst " << worst * 1e3 << " ms";
 }
 
 TEST_F(PaperRun, DeadlineMissesStayBelowOnePerMilleOfSamples) {
@@ -276,12 +280,14 @@ TEST_F(Kill, SlaveKilledWithoutRestartFailsTheRunAndSaysWhich) {
   }
 }
 
-TEST(DistributedRun, ConstantDelayControllerDivergesAndTheRunStopsItself) {
-  const fs::path dir = temp_dir("diverge");
+class ConstantDelayRun : public ::testing::TestWithParam<std::pair<const char*, int>> {};
+
+TEST_P(ConstantDelayRun, DivergesAsInTheSimulatorAndTheRunStopsItself) {
+  const fs::path dir = temp_dir(std::string("diverge-") + std::to_string(GetParam().second));
   const std::int64_t start = test::monotonic_ns();
-  test::Tether run({"run", test::source_path("deployment/paper-constant-delay-200ms.yaml"),
+  test::Tether run({"run", test::source_path(std::string("deployment/") + GetParam().first),
                     "--quiet", "--out", (dir / "run").string(), "--set",
-                    "dds.domain=" + std::to_string(kDomainDiverge)});
+                    "dds.domain=" + std::to_string(GetParam().second)});
   ASSERT_EQ(run.wait_exit(60), 0) << run.output();
   const double wall = static_cast<double>(test::monotonic_ns() - start) * 1e-9;
   const std::string summary = test::read_text((dir / "run/summary.json").string());
@@ -290,6 +296,12 @@ TEST(DistributedRun, ConstantDelayControllerDivergesAndTheRunStopsItself) {
   EXPECT_LT(wall, 20.0) << "the run stopped itself instead of running its 40 s";
   fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    PaperFigs4To6, ConstantDelayRun,
+    ::testing::Values(std::make_pair("paper-constant-delay-20ms.yaml", kDomainDiverge),
+                      std::make_pair("paper-constant-delay-100ms.yaml", kDomainDiverge + 1),
+                      std::make_pair("paper-constant-delay-200ms.yaml", kDomainDiverge + 2)));
 
 }  // namespace
 }  // namespace tether

@@ -38,6 +38,8 @@ bool load(const std::string& path, const std::vector<std::string>& overrides,
     if (what.find("participant profile") != std::string::npos) key = "dds.participant_profile";
     if (what.find("'" + d.dds.periodic_profile + "'") != std::string::npos)
       key = "dds.periodic_profile";
+    if (what.find("'" + d.dds.delayed_profile + "'") != std::string::npos)
+      key = "dds.delayed_profile";
     if (what.find("'" + d.dds.event_profile + "'") != std::string::npos) key = "dds.event_profile";
     const int line = d.dds.line_of(key);
     const std::string where = line > 0 ? ":" + std::to_string(line) : line < 0 ? ": --set" : "";

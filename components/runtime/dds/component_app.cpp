@@ -1,7 +1,11 @@
 #include "runtime/dds/component_app.h"
 
+#include <pthread.h>
+#include <sched.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <unistd.h>
+
+#include <cstring>
 
 #include <cmath>
 #include <cstdio>
@@ -18,6 +22,7 @@ DdsProfiles profiles_of(const runtime::Deployment& d) {
   p.qos_file = d.dds.qos_file;
   p.participant_profile = d.dds.participant_profile;
   p.periodic_profile = d.dds.periodic_profile;
+  p.delayed_profile = d.dds.delayed_profile;
   p.event_profile = d.dds.event_profile;
   p.domain = d.dds.domain;
   return p;
@@ -28,6 +33,18 @@ ComponentApp::ComponentApp(const runtime::Deployment& d, std::string name, std::
   log_ = spdlog::get(name_);
   if (!log_) log_ = spdlog::stderr_color_mt(name_);
   log_->set_pattern("[%n] %l: %v");
+  // Before the participant exists, so Fast DDS's receive and event threads inherit it: the
+  // data path runs through them, and a descheduled receive thread stalls a loop as surely as
+  // a descheduled loop.
+  if (d.dds.realtime_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = d.dds.realtime_priority;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    if (rc != 0) {
+      log_->warn("SCHED_FIFO {} refused ({}); running at normal priority",
+                 d.dds.realtime_priority, std::strerror(rc));
+    }
+  }
   ctx_ = std::make_unique<DdsContext>(profiles_of(d), "tether/" + name_);
   health_ = std::make_unique<HealthWriter>(*ctx_, topic("health"), event());
   health_msg_.name(name_);

@@ -26,7 +26,13 @@ namespace tether::dds {
 using HealthWriter = Writer<tether_msgs::ComponentHealth, tether_msgs::ComponentHealthPubSubType>;
 using HealthReader = Reader<tether_msgs::ComponentHealth, tether_msgs::ComponentHealthPubSubType>;
 
-enum class HealthState : std::uint8_t { kStarting = 0, kReady = 1, kRunning = 2, kSafe = 3, kStopped = 4 };
+enum class HealthState : std::uint8_t {
+  kStarting = 0,
+  kReady = 1,
+  kRunning = 2,
+  kSafe = 3,
+  kStopped = 4
+};
 
 DdsProfiles profiles_of(const runtime::Deployment& d);
 
@@ -92,6 +98,7 @@ class ComponentApp {
   const runtime::Deployment& deployment() const { return d_; }
   const std::string& topic(const char* role) const { return d_.dds.topic(role); }
   const std::string& periodic() const { return d_.dds.periodic_profile; }
+  const std::string& delayed() const { return d_.dds.delayed_profile; }
   const std::string& event() const { return d_.dds.event_profile; }
   spdlog::logger& log() { return *log_; }
   std::shared_ptr<spdlog::logger> logger() { return log_; }
@@ -115,7 +122,7 @@ class ComponentApp {
   void publish_health(HealthState s, double t);
   void count_in(std::uint64_t n = 1) { samples_in_ += n; }
   void count_out(std::uint64_t n = 1) { samples_out_ += n; }
-  std::uint64_t deadline_misses_ = 0;   // derived classes add their readers' counts at the end
+  std::uint64_t deadline_misses_ = 0;  // derived classes add their readers' counts at the end
   std::uint64_t liveliness_lost_ = 0;
   std::uint64_t safe_episodes_ = 0;
   double max_input_age_s_ = 0.0;
@@ -139,8 +146,7 @@ class ComponentApp {
 
 // Creates the application object of a component by name (operator, master, slave,
 // environment, controller, relay). Throws std::invalid_argument for an unknown name.
-std::unique_ptr<ComponentApp> make_component(const std::string& name,
-                                             const runtime::Deployment& d,
+std::unique_ptr<ComponentApp> make_component(const std::string& name, const runtime::Deployment& d,
                                              const std::string& run_dir);
 
 }  // namespace tether::dds

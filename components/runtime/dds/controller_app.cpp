@@ -14,8 +14,8 @@ namespace tether::dds {
 ControllerApp::ControllerApp(const runtime::Deployment& d, const std::string& run_dir)
     : ComponentApp(d, "controller", run_dir),
       controller_(d.controller),
-      master_delayed_(ctx(), topic("master_state_delayed"), periodic()),
-      slave_delayed_(ctx(), topic("slave_state_delayed"), periodic()),
+      master_delayed_(ctx(), topic("master_state_delayed"), delayed()),
+      slave_delayed_(ctx(), topic("slave_state_delayed"), delayed()),
       master_raw_(ctx(), topic("master_state"), periodic()),
       slave_raw_(ctx(), topic("slave_state"), periodic()),
       command_out_(ctx(), topic("command"), periodic()),
@@ -42,7 +42,8 @@ ControllerApp::ControllerApp(const runtime::Deployment& d, const std::string& ru
               "theta6",
               "theta7",
               "y1",
-              "y2"},
+              "y2",
+              "sample_stamp"},
              ticks()) {}
 
 bool ControllerApp::matched() const {
@@ -57,8 +58,8 @@ const char* ControllerApp::unsafe_reason() const {
   for (int i = 0; i < 4; ++i) {
     if (ages_[i].seen() && ages_[i].age_s() > deployment().dds.max_input_age_s) return names[i];
   }
-  if (master_raw_.status().alive.load() == 0 && ages_[2].seen()) return "master liveliness lost";
-  if (slave_raw_.status().alive.load() == 0 && ages_[3].seen()) return "slave liveliness lost";
+  if (master_lost_) return "master liveliness lost";
+  if (slave_lost_) return "slave liveliness lost";
   if (diverged_) return "the loop diverged";
   return nullptr;
 }
@@ -69,11 +70,19 @@ void ControllerApp::tick(long k, double t) {
   const bool fs = slave_delayed_.take() == ReadResult::kNewData;
   const bool rm = master_raw_.take() == ReadResult::kNewData;
   const bool rs = slave_raw_.take() == ReadResult::kNewData;
+  // Lost liveliness holds until the device speaks again: a fresh sample proves it alive even
+  // if the lease callback has not caught up (under load it can lag the data).
+  const std::uint64_t ml = master_raw_.status().liveliness_lost.load();
+  const std::uint64_t sl = slave_raw_.status().liveliness_lost.load();
+  master_lost_ = (master_lost_ || ml > master_lost_seen_) && !rm;
+  slave_lost_ = (slave_lost_ || sl > slave_lost_seen_) && !rs;
+  master_lost_seen_ = ml;
+  slave_lost_seen_ = sl;
   ages_[0].update(fm, Ts);
   ages_[1].update(fs, Ts);
   ages_[2].update(rm, Ts);
   ages_[3].update(rs, Ts);
-  count_in((fm ? 1 : 0) + (fs ? 1 : 0));
+  count_in((fm ? 1 : 0) + (fs ? 1 : 0) + (rm ? 1 : 0) + (rs ? 1 : 0));
   for (int i = 0; i < 2; ++i) max_input_age_s_ = std::max(max_input_age_s_, ages_[i].max_s());
   if (fm) master_ = from_wire(master_delayed_.latest());
   if (fs) slave_ = from_wire(slave_delayed_.latest());
@@ -144,7 +153,8 @@ void ControllerApp::tick(long k, double t) {
                         tm.theta(5),
                         tm.theta(6),
                         tm.y(0),
-                        tm.y(1)};
+                        tm.y(1),
+                        tm.sample_stamp};
     std::copy(std::begin(v), std::end(v), r);
   }
 }

@@ -38,6 +38,10 @@ class ControllerApp final : public ComponentApp {
   DeviceSample slave_;
   bool diverged_ = false;
   bool frozen_ = false;
+  bool master_lost_ = false;
+  bool slave_lost_ = false;
+  std::uint64_t master_lost_seen_ = 0;
+  std::uint64_t slave_lost_seen_ = 0;
   double safe_since_ = 0.0;
   Table table_;
 };

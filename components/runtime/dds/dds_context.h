@@ -25,6 +25,7 @@ struct DdsProfiles {
   std::string qos_file;             // Fast DDS XML profiles
   std::string participant_profile;  // e.g. loopback
   std::string periodic_profile;     // data writer/reader profile of the 1 kHz topics
+  std::string delayed_profile;      // data writer/reader profile of the relay's delayed copies
   std::string event_profile;        // data writer/reader profile of events and health
   int domain = 0;
 };

@@ -5,10 +5,9 @@
 namespace tether::dds {
 
 DeviceHost::DeviceHost(const runtime::Deployment& d, const std::string& name,
-                       const char* command_role, const char* state_role,
-                       const std::string& run_dir)
+                       const char* command_role, const char* state_role, const std::string& run_dir)
     : ComponentApp(d, name, run_dir),
-      commands_(ctx(), topic(command_role), periodic()),
+      commands_(ctx(), topic(command_role), delayed()),
       health_in_(ctx(), topic("health"), event()),
       state_out_(ctx(), topic(state_role), periodic()),
       safe_(logger()),

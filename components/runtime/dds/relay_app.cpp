@@ -5,24 +5,16 @@
 #include "runtime/dds/convert.h"
 
 namespace tether::dds {
-namespace {
-
-// Publish at the last relay tick at least this long before the consumer's tick: the
-// loopback transport's p99 is ~0.35 ms.
-constexpr double kTransportMargin = 0.1e-3;
-
-}  // namespace
-
 RelayApp::RelayApp(const runtime::Deployment& d, const std::string& run_dir)
     : ComponentApp(d, "relay", run_dir),
       relay_(d.relay),
       command_in_(ctx(), topic("command"), periodic()),
       master_in_(ctx(), topic("master_state"), periodic()),
       slave_in_(ctx(), topic("slave_state"), periodic()),
-      to_master_(ctx(), topic("command_to_master"), periodic()),
-      to_slave_(ctx(), topic("command_to_slave"), periodic()),
-      master_out_(ctx(), topic("master_state_delayed"), periodic()),
-      slave_out_(ctx(), topic("slave_state_delayed"), periodic()),
+      to_master_(ctx(), topic("command_to_master"), delayed()),
+      to_slave_(ctx(), topic("command_to_slave"), delayed()),
+      master_out_(ctx(), topic("master_state_delayed"), delayed()),
+      slave_out_(ctx(), topic("slave_state_delayed"), delayed()),
       stamps_out_(ctx(), topic("relay_stamps"), periodic()),
       due_(d.relay.capacity),
       table_({"k", "t", "tau1", "tau2"},
@@ -35,10 +27,11 @@ bool RelayApp::matched() const {
 }
 
 double RelayApp::horizon(double now, double phase) const {
+  // Everything due by the consumer's next tick goes out now: a held sample then has at
+  // least a quarter period (and mostly three quarters) to cross to the consumer, and none
+  // can be seen a tick early, since the consumer's previous tick has passed.
   const double Ts = deployment().period_s;
-  const double next = (std::ceil(now / Ts - phase) + phase) * Ts;
-  // The window [next - margin - relay period, next) holds exactly one relay tick.
-  return next - now <= kTransportMargin + period_s() ? next : next - Ts;
+  return (std::ceil(now / Ts - phase) + phase) * Ts;
 }
 
 void RelayApp::stamp(RelayChannel ch, double published_at) {
@@ -107,8 +100,8 @@ std::string RelayApp::finish(const std::string& csv) {
   }
   deadline_misses_ += command_in_.status().deadline_misses.load();
   table_.write_csv(csv);
-  return "  \"late\": " + std::to_string(late_) + ",\n  \"overflowed\": " +
-         std::to_string(relay_.overflowed());
+  return "  \"late\": " + std::to_string(late_) +
+         ",\n  \"overflowed\": " + std::to_string(relay_.overflowed());
 }
 
 }  // namespace tether::dds

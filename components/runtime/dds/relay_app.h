@@ -28,8 +28,7 @@ class RelayApp final : public ComponentApp {
   bool matched() const override;
   void tick(long k, double t) override;
   std::string finish(const std::string& csv) override;
-  // The release horizon for a consumer ticking at `phase`: the next tick if it is within
-  // the transport margin, else the one before (already released).
+  // The release horizon for a consumer ticking at `phase`: its next tick.
   double horizon(double now, double phase) const;
   void stamp(RelayChannel ch, double published_at);
 

@@ -103,6 +103,7 @@ runtime::SimResult merge_run(const runtime::Deployment& d, const std::string& di
     for (int i = 0; i < 7; ++i) tm.theta(i) = ctl.at(k, "theta" + std::to_string(i + 1));
     tm.y(0) = ctl.at(k, "y1");
     tm.y(1) = ctl.at(k, "y2");
+    tm.sample_stamp = ctl.at(k, "sample_stamp");
     row.tau1 = relay.at(k, "tau1");
     row.tau2 = relay.at(k, "tau2");
     rec.write(row);
