@@ -2,3 +2,10 @@ find_package(benchmark REQUIRED)
 add_executable(tether-bench bench_controller.cpp bench_simulation.cpp)
 target_link_libraries(tether-bench PRIVATE tether_runtime benchmark::benchmark_main)
 target_compile_definitions(tether-bench PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# tether-dds-bench: two-process latency through raw Fast DDS and the Tether host, loop wake-up
+# jitter, and the components' CPU and RSS (bench/dds/; plain main, loopback profiles only).
+add_executable(tether-dds-bench
+  dds/main.cpp dds/bench_util.cpp dds/pingpong.cpp dds/jitter.cpp dds/components.cpp)
+target_link_libraries(tether-dds-bench PRIVATE tether_dds CLI11::CLI11)
+target_compile_definitions(tether-dds-bench PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -25,7 +25,9 @@ namespace fs = std::filesystem;
 std::atomic<bool> g_stop{false};
 
 namespace {
-void on_stop(int) { g_stop.store(true); }
+void on_stop(int) {
+  g_stop.store(true);
+}
 }  // namespace
 
 void install_stop_handlers() {
@@ -69,7 +71,9 @@ std::string self_dir() {
   return fs::path(std::string(self, static_cast<std::size_t>(n))).parent_path().string();
 }
 
-std::string default_qos_file() { return std::string(TETHER_SOURCE_DIR) + "/qos/tether.xml"; }
+std::string default_qos_file() {
+  return std::string(TETHER_SOURCE_DIR) + "/qos/tether.xml";
+}
 std::string default_deployment() {
   return std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml";
 }
