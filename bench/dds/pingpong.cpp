@@ -209,6 +209,7 @@ dds::DdsProfiles profiles(const std::string& qos_file, int domain) {
   p.qos_file = qos_file;
   p.participant_profile = kParticipantProfile;
   p.periodic_profile = kPeriodicProfile;
+  p.delayed_profile = "delayed";
   p.event_profile = "event";
   p.domain = domain;
   return p;

@@ -58,6 +58,8 @@ const char* ControllerApp::unsafe_reason() const {
   for (int i = 0; i < 4; ++i) {
     if (ages_[i].seen() && ages_[i].age_s() > deployment().dds.max_input_age_s) return names[i];
   }
+  if (master_late_) return "master missed its deadline";
+  if (slave_late_) return "slave missed its deadline";
   if (master_lost_) return "master liveliness lost";
   if (slave_lost_) return "slave liveliness lost";
   if (diverged_) return "the loop diverged";
@@ -78,6 +80,13 @@ void ControllerApp::tick(long k, double t) {
   slave_lost_ = (slave_lost_ || sl > slave_lost_seen_) && !rs;
   master_lost_seen_ = ml;
   slave_lost_seen_ = sl;
+  // A missed deadline (no sample for about 3 periods) is unsafe until the next sample.
+  const std::uint64_t md = master_raw_.status().deadline_misses.load();
+  const std::uint64_t sd = slave_raw_.status().deadline_misses.load();
+  master_late_ = (master_late_ || md > master_missed_seen_) && !rm;
+  slave_late_ = (slave_late_ || sd > slave_missed_seen_) && !rs;
+  master_missed_seen_ = md;
+  slave_missed_seen_ = sd;
   ages_[0].update(fm, Ts);
   ages_[1].update(fs, Ts);
   ages_[2].update(rm, Ts);

@@ -42,6 +42,10 @@ class ControllerApp final : public ComponentApp {
   bool slave_lost_ = false;
   std::uint64_t master_lost_seen_ = 0;
   std::uint64_t slave_lost_seen_ = 0;
+  bool master_late_ = false;
+  bool slave_late_ = false;
+  std::uint64_t master_missed_seen_ = 0;
+  std::uint64_t slave_missed_seen_ = 0;
   double safe_since_ = 0.0;
   Table table_;
 };

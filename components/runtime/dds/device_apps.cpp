@@ -33,8 +33,13 @@ std::size_t DeviceHost::take_inputs(double t, DeliveredCommand* out) {
     }
   });
   const bool stale = command_age_.seen() && command_age_.age_s() > deployment().dds.max_input_age_s;
-  safe_.update(controller_safe_ || stale, t,
-               controller_safe_ ? "the controller is in safe mode" : "commands stopped");
+  const std::uint64_t missed = commands_.status().deadline_misses.load();
+  late_ = (late_ || missed > missed_seen_) && !fresh;
+  missed_seen_ = missed;
+  safe_.update(controller_safe_ || stale || late_, t,
+               controller_safe_ ? "the controller is in safe mode"
+               : stale          ? "commands stopped"
+                                : "commands missed their deadline");
   max_input_age_s_ = command_age_.max_s();
   return n;
 }

@@ -34,6 +34,8 @@ class DeviceHost : public ComponentApp {
   InputAge command_age_;
   SafeMode safe_;
   bool controller_safe_ = false;
+  bool late_ = false;
+  std::uint64_t missed_seen_ = 0;
   Table table_;
 };
 
