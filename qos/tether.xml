@@ -18,6 +18,13 @@
         <transport_id>shm</transport_id>
         <type>SHM</type>
       </transport_descriptor>
+      <!-- UDP for real networks. Fast DDS 2.9 whitelists interfaces by address, which a shared
+           file cannot know: the deployment's dds.interface_address is added at run time. -->
+      <transport_descriptor>
+        <transport_id>udp_lan</transport_id>
+        <type>UDPv4</type>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+      </transport_descriptor>
     </transport_descriptors>
 
     <!-- Default: everything stays on 127.0.0.1 and /dev/shm. Builtin transports off, UDP
@@ -75,6 +82,23 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
           <transport_id>shm</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- A real network: UDP on the interface named by dds.interface_address, multicast
+         discovery on it. Never used by the tests or the default deployment. -->
+    <participant profile_name="lan">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>udp_lan</transport_id>
         </userTransports>
         <builtin>
           <discovery_config>

@@ -64,3 +64,9 @@ foreach(suite DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun)
   add_test(NAME ${name} COMMAND tether-integration-tests --gtest_filter=${suite}.*)
   set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 endforeach()
+
+# The QoS file, without creating a participant.
+add_executable(tether-qos-tests unit/test_qos_profiles.cpp)
+target_link_libraries(tether-qos-tests PRIVATE tether_dds GTest::gtest_main)
+target_compile_definitions(tether-qos-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tether-qos-tests DISCOVERY_TIMEOUT 60)

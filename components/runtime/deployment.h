@@ -26,6 +26,9 @@ struct DivergenceLimits {
 struct DdsSettings {
   std::string qos_file;  // absolute, resolved against the deployment file
   std::string participant_profile = "loopback";
+  // The address of the interface UDP is bound to (the XML cannot know it); empty: as the
+  // profile says.
+  std::string interface_address;
   std::string periodic_profile = "periodic";
   std::string delayed_profile = "delayed";  // the relay's delayed copies
   std::string event_profile = "event";

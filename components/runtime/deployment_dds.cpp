@@ -1,5 +1,7 @@
 #include "runtime/deployment_dds.h"
 
+#include <arpa/inet.h>
+
 #include <filesystem>
 
 #include "common/param_error.h"
@@ -53,6 +55,11 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
       qos = (p.is_absolute() ? p : fs::path(base_dir) / p).string();
     }
     s.participant_profile = m.text_or("participant_profile", s.participant_profile);
+    s.interface_address = m.text_or("interface_address", "");
+    in_addr a{};
+    if (!s.interface_address.empty() && inet_pton(AF_INET, s.interface_address.c_str(), &a) != 1) {
+      m.fail("interface_address", "must be an IPv4 address (got '" + s.interface_address + "')");
+    }
     s.periodic_profile = m.text_or("periodic_profile", s.periodic_profile);
     s.delayed_profile = m.text_or("delayed_profile", s.delayed_profile);
     s.event_profile = m.text_or("event_profile", s.event_profile);

@@ -25,6 +25,7 @@ DdsProfiles profiles_of(const runtime::Deployment& d) {
   p.delayed_profile = d.dds.delayed_profile;
   p.event_profile = d.dds.event_profile;
   p.domain = d.dds.domain;
+  p.interface_address = d.dds.interface_address;
   return p;
 }
 
@@ -41,8 +42,8 @@ ComponentApp::ComponentApp(const runtime::Deployment& d, std::string name, std::
     sp.sched_priority = d.dds.realtime_priority;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
     if (rc != 0) {
-      log_->warn("SCHED_FIFO {} refused ({}); running at normal priority",
-                 d.dds.realtime_priority, std::strerror(rc));
+      log_->warn("SCHED_FIFO {} refused ({}); running at normal priority", d.dds.realtime_priority,
+                 std::strerror(rc));
     }
   }
   ctx_ = std::make_unique<DdsContext>(profiles_of(d), "tether/" + name_);

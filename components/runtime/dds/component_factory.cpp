@@ -8,8 +8,7 @@
 
 namespace tether::dds {
 
-std::unique_ptr<ComponentApp> make_component(const std::string& name,
-                                             const runtime::Deployment& d,
+std::unique_ptr<ComponentApp> make_component(const std::string& name, const runtime::Deployment& d,
                                              const std::string& run_dir) {
   if (name == "operator") return std::make_unique<OperatorApp>(d, run_dir);
   if (name == "environment") return std::make_unique<EnvironmentApp>(d, run_dir);

@@ -1,5 +1,6 @@
 #include "runtime/dds/dds_context.h"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/attributes/ParticipantAttributes.h>
 #include <fastrtps/attributes/PublisherAttributes.h>
 #include <fastrtps/attributes/SubscriberAttributes.h>
@@ -52,6 +53,16 @@ void check_profiles(const DdsProfiles& p) {
   }
 }
 
+void bind_udp_to(fdds::DomainParticipantQos& qos, const std::string& address) {
+  for (auto& t : qos.transport().user_transports) {
+    auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t);
+    if (!udp) continue;
+    auto copy = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(*udp);
+    copy->interfaceWhiteList = {address};
+    t = copy;
+  }
+}
+
 DdsContext::DdsContext(const DdsProfiles& profiles, const std::string& participant_name)
     : profiles_(profiles) {
   check_profiles(profiles_);
@@ -62,6 +73,7 @@ DdsContext::DdsContext(const DdsProfiles& profiles, const std::string& participa
     throw DdsError("participant profile '" + profiles_.participant_profile + "' unreadable");
   }
   qos.name(participant_name);
+  if (!profiles_.interface_address.empty()) bind_udp_to(qos, profiles_.interface_address);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(profiles_.domain), qos);
   if (!participant_) throw DdsError("cannot create participant " + participant_name);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -28,7 +29,12 @@ struct DdsProfiles {
   std::string delayed_profile;      // data writer/reader profile of the relay's delayed copies
   std::string event_profile;        // data writer/reader profile of events and health
   int domain = 0;
+  std::string interface_address;  // bind UDP to this interface (empty: as the profile says)
 };
+
+// Restricts every UDPv4 transport of the participant QoS to `address`. The descriptors are
+// copied first: the XML parser shares them between participants.
+void bind_udp_to(fdds::DomainParticipantQos& qos, const std::string& address);
 
 // Loads the XML file and checks that every named profile exists in it, without creating
 // anything. Throws DdsError naming the file and the missing profile.

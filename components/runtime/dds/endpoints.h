@@ -22,8 +22,7 @@ enum class ReadResult { kNoData, kOldData, kNewData };
 
 class WriterStatus : public fdds::DataWriterListener {
  public:
-  void on_publication_matched(fdds::DataWriter*,
-                              const fdds::PublicationMatchedStatus& s) override {
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
     matched.store(s.current_count);
   }
   std::atomic<int> matched{0};
@@ -34,8 +33,8 @@ class Writer {
  public:
   Writer(DdsContext& ctx, const std::string& topic, const std::string& profile) {
     fdds::Topic* t = ctx.topic(topic, fdds::TypeSupport(new PubSubType()));
-    writer_ = ctx.publisher()->create_datawriter_with_profile(t, profile, &status_,
-                                                              fdds::StatusMask::publication_matched());
+    writer_ = ctx.publisher()->create_datawriter_with_profile(
+        t, profile, &status_, fdds::StatusMask::publication_matched());
     if (!writer_) throw DdsError("cannot create writer on " + topic + " with profile " + profile);
   }
   bool write(T& sample) {

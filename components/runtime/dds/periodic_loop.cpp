@@ -13,7 +13,9 @@ std::int64_t monotonic_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-void set_minimal_timer_slack() { prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); }
+void set_minimal_timer_slack() {
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+}
 
 std::int64_t PeriodicLoop::wait(long k) {
   const std::int64_t deadline = epoch_ns_ + k * period_ns_;

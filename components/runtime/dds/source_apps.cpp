@@ -38,6 +38,8 @@ void EnvironmentApp::tick(long, double t) {
   count_out();
 }
 
-std::string EnvironmentApp::finish(const std::string&) { return ""; }
+std::string EnvironmentApp::finish(const std::string&) {
+  return "";
+}
 
 }  // namespace tether::dds
