@@ -93,7 +93,7 @@ void DdsContext::shutdown() {
   }
 }
 
-fdds::Topic* DdsContext::topic(const std::string& name, fdds::TypeSupport type) {
+fdds::Topic* DdsContext::topic(const std::string& name, const fdds::TypeSupport& type) {
   // Creating the same topic twice in one participant returns nullptr: look it up first.
   if (auto* d = participant_->lookup_topicdescription(name)) return static_cast<fdds::Topic*>(d);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {

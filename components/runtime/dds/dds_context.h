@@ -50,7 +50,7 @@ class DdsContext {
   DdsContext& operator=(const DdsContext&) = delete;
 
   // The topic of that name and type, created once per participant.
-  fdds::Topic* topic(const std::string& name, fdds::TypeSupport type);
+  fdds::Topic* topic(const std::string& name, const fdds::TypeSupport& type);
 
   fdds::DomainParticipant* participant() const { return participant_; }
   fdds::Publisher* publisher() const { return publisher_; }

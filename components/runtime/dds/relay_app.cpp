@@ -85,8 +85,9 @@ void RelayApp::tick(long k, double now) {
   }
   const long per_ms = std::max<long>(1, std::lround(Ts / period_s()));
   if (k % per_ms == 0) {
-    if (double* r = table_.row(k / per_ms)) {
-      r[0] = static_cast<double>(k / per_ms);
+    const long control_tick = k / per_ms;  // whole control periods: the table's row
+    if (double* r = table_.row(control_tick)) {
+      r[0] = static_cast<double>(control_tick);
       r[1] = now;
       r[2] = relay_.imposed(RelayChannel::kCommandToSlave, now);
       r[3] = relay_.imposed(RelayChannel::kSlaveToController, now);
