@@ -222,7 +222,9 @@ class Kill : public ::testing::Test {
     output_ = run.output();
     summary_ = test::read_text((dir_ / "run/summary.json").string());
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
 
   // The first time at or after the kill that a component's table says safe (on real time).
   double first_safe(const std::string& component, double clock_offset) {
@@ -234,11 +236,21 @@ class Kill : public ::testing::Test {
     }
     return std::nan("");
   }
-  bool recovered(const std::string& component) {
+  // Safe mode left by itself, within `bound_s` of the kill (the restarted process has to be
+  // discovered first, 15-600 ms here), and not entered again up to just before the end (on the
+  // last tick the components stop one after the other, which a peer may see).
+  bool recovered(const std::string& component, double bound_s) {
     const std::string f = (dir_ / "run" / (component + ".csv")).string();
     const auto t = test::csv_column(f, "t");
     const auto safe = test::csv_column(f, "safe");
-    return !t.empty() && t.back() > kill_s_ + 0.5 && safe.back() < 0.5;
+    if (t.empty() || t.back() < kill_s_ + bound_s) return false;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] > kill_s_ + bound_s && t[i] < t.back() - 0.05 && safe[i] > 0.5) {
+        ADD_FAILURE() << component << " safe at t = " << t[i] << " (kill at " << kill_s_ << ")";
+        return false;
+      }
+    }
+    return true;
   }
 
   fs::path dir_;
@@ -261,9 +273,9 @@ TEST_F(Kill, SlaveKilledPutsControllerAndMasterInSafeModeWithinTenMsAndRestartRe
   EXPECT_LE(mst - kill_s_, 0.010);
   EXPECT_GE(json_number(summary_, "safe_episodes", "controller"), 1);
   // Data flows again from the restarted slave: both leave safe mode by themselves.
-  EXPECT_TRUE(recovered("controller"));
-  EXPECT_TRUE(recovered("master"));
-  EXPECT_TRUE(recovered("slave"));
+  EXPECT_TRUE(recovered("controller", 1.5));
+  EXPECT_TRUE(recovered("master", 1.5));
+  EXPECT_TRUE(recovered("slave", 1.5));
 }
 
 TEST_F(Kill, SlaveKilledWithoutRestartFailsTheRunAndSaysWhich) {
