@@ -56,9 +56,8 @@ TEST(NoAllocation, ControllerStepNeverAllocates) {
   EXPECT_TRUE(controller.core().started());
 }
 
-TEST(NoAllocation, WholeLockstepTickAllocatesNothingInSteadyState) {
-  // Devices, relay and controller together; the counter may move only while setting up.
-  const runtime::Deployment d = test::paper_deployment({"duration_s=25"});
+// Runs a deployment for 25 s; the counter may move only while setting up (before 1 s).
+void expect_steady_state_allocates_nothing(const runtime::Deployment& d) {
   long at_1s = -1, at_25s = -1;
   runtime::LockstepExecutor exec(d);
   exec.run([&](const runtime::RecordRow& r) {
@@ -70,19 +69,15 @@ TEST(NoAllocation, WholeLockstepTickAllocatesNothingInSteadyState) {
   EXPECT_EQ(at_25s, at_1s);
 }
 
+TEST(NoAllocation, WholeLockstepTickAllocatesNothingInSteadyState) {
+  // Devices, relay and controller together.
+  expect_steady_state_allocates_nothing(test::paper_deployment({"duration_s=25"}));
+}
+
 TEST(NoAllocation, RobustProfileOnARealTraceAllocatesNothingInSteadyState) {
   // The schedule, the sample clock and the tool's catch-up steps after a stall, together.
-  const runtime::Deployment d = runtime::load_deployment(
-      test::source_path("deployment/trace-fibre-repeater.yaml"), {"duration_s=25"});
-  long at_1s = -1, at_25s = -1;
-  runtime::LockstepExecutor exec(d);
-  exec.run([&](const runtime::RecordRow& r) {
-    if (std::abs(r.t - 1.0) < 1e-9) at_1s = g_allocations.load();
-    if (std::abs(r.t - 25.0) < 1e-9) at_25s = g_allocations.load();
-  });
-  ASSERT_GE(at_1s, 0);
-  ASSERT_GE(at_25s, 0);
-  EXPECT_EQ(at_25s, at_1s);
+  expect_steady_state_allocates_nothing(runtime::load_deployment(
+      test::source_path("deployment/trace-fibre-repeater.yaml"), {"duration_s=25"}));
 }
 
 TEST(NoAllocation, CounterSeesAllocations) {

@@ -35,8 +35,9 @@ int run(int argc, char** argv) {
 
   tether::cli::RunOptions run;
   CLI::App* run_cmd = app.add_subcommand(
-      "run", "Run a deployment with every component its own process and DDS participant on "
-             "this machine, in real time, and write a run folder");
+      "run",
+      "Run a deployment with every component its own process and DDS participant on "
+      "this machine, in real time, and write a run folder");
   run_cmd->add_option("FILE", run.deployment, "Deployment YAML file")->required();
   run_cmd->add_option("--out", run.out, "Run folder to write (default runs/<deployment>-<UTC>)");
   run_cmd->add_option("--set", run.overrides, "Override a deployment key by its dotted path")
@@ -46,14 +47,16 @@ int run(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "Print only the run folder's path");
 
   tether::cli::ComponentOptions comp;
-  CLI::App* comp_cmd = app.add_subcommand(
-      "component", "Host one component in its own DDS participant (started by `tether run`; "
-                   "speaks its line protocol on stdin/stdout)");
-  comp_cmd->add_option("NAME", comp.name,
-                       "operator, master, slave, environment, controller or relay")
+  CLI::App* comp_cmd =
+      app.add_subcommand("component",
+                         "Host one component in its own DDS participant (started by `tether run`; "
+                         "speaks its line protocol on stdin/stdout)");
+  comp_cmd
+      ->add_option("NAME", comp.name, "operator, master, slave, environment, controller or relay")
       ->required();
   comp_cmd->add_option("--deployment", comp.deployment, "Deployment YAML file")->required();
-  comp_cmd->add_option("--set", comp.overrides, "Override a deployment key")->type_name("KEY=VALUE");
+  comp_cmd->add_option("--set", comp.overrides, "Override a deployment key")
+      ->type_name("KEY=VALUE");
   comp_cmd->add_option("--run-dir", comp.run_dir, "Folder for its table and stats")->required();
 
   CLI11_PARSE(app, argc, argv);
@@ -61,7 +64,8 @@ int run(int argc, char** argv) {
   if (run_cmd->parsed()) {
     char self[PATH_MAX] = {};
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    return tether::cli::run_run(run, n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv[0]);
+    return tether::cli::run_run(run,
+                                n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv[0]);
   }
   if (comp_cmd->parsed()) return tether::cli::run_component(comp);
   return 2;

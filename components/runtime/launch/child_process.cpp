@@ -99,7 +99,8 @@ std::string ChildProcess::how_it_ended() const {
   if (!exited_) return "running";
   if (WIFEXITED(status_)) return "exit " + std::to_string(WEXITSTATUS(status_));
   if (WIFSIGNALED(status_)) {
-    return "signal " + std::to_string(WTERMSIG(status_)) + " (" + strsignal(WTERMSIG(status_)) + ")";
+    return "signal " + std::to_string(WTERMSIG(status_)) + " (" + strsignal(WTERMSIG(status_)) +
+           ")";
   }
   return "unknown";
 }
@@ -109,6 +110,8 @@ double ChildProcess::cpu_s() const {
   return cpu_before_ + (exited_ ? tv(usage_.ru_utime) + tv(usage_.ru_stime) : 0.0);
 }
 
-double ChildProcess::rss_mb() const { return exited_ ? usage_.ru_maxrss / 1024.0 : 0.0; }
+double ChildProcess::rss_mb() const {
+  return exited_ ? usage_.ru_maxrss / 1024.0 : 0.0;
+}
 
 }  // namespace tether::launch

@@ -17,8 +17,8 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  void start();                          // throws std::runtime_error
-  bool send(const std::string& line);    // one line on its stdin
+  void start();                        // throws std::runtime_error
+  bool send(const std::string& line);  // one line on its stdin
   // Reads what is available on its stdout; complete lines are appended to `lines`.
   void read_lines(std::vector<std::string>& lines);
   int stdout_fd() const { return out_fd_; }
@@ -27,7 +27,7 @@ class ChildProcess {
   bool reap();
   bool running() const { return pid_ > 0 && !exited_; }
   bool exited() const { return exited_; }
-  std::string how_it_ended() const;      // "exit 0", "signal 9 (Killed)"
+  std::string how_it_ended() const;  // "exit 0", "signal 9 (Killed)"
   bool clean_exit() const;
 
   const std::string& name() const { return name_; }

@@ -11,12 +11,12 @@
 namespace tether::launch {
 
 struct LaunchOptions {
-  std::string self_exe;     // the tether binary, to start `tether component NAME`
-  std::string deployment;   // the deployment file, as given
+  std::string self_exe;    // the tether binary, to start `tether component NAME`
+  std::string deployment;  // the deployment file, as given
   std::vector<std::string> overrides;
   std::string resolved_yaml;
-  std::string out;          // empty: runs/<deployment>-<UTC>
-  bool restart = false;     // restart a component that dies (otherwise the run fails)
+  std::string out;       // empty: runs/<deployment>-<UTC>
+  bool restart = false;  // restart a component that dies (otherwise the run fails)
   bool quiet = false;
 };
 
