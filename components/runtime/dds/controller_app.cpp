@@ -96,7 +96,9 @@ void ControllerApp::tick(long k, double t) {
   if (fm) master_ = from_wire(master_delayed_.latest());
   if (fs) slave_ = from_wire(slave_delayed_.latest());
 
-  const char* why = unsafe_reason();
+  // On the final tick the devices, a half period ahead, have already finished and left:
+  // their silence then is the end of the run, not a fault.
+  const char* why = k < ticks() ? unsafe_reason() : nullptr;
   const bool was_safe = safe_.safe();
   const bool safe = safe_.update(why != nullptr, t, why ? why : "");
   if (safe && !was_safe) safe_since_ = t;
