@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
   Tether's QoS, the only place where it is defined. Deployments name these profiles;
-  component code never sets QoS. Measured facts behind the numbers: ../docs/ and the README.
+  component code never sets QoS. Data sharing is off everywhere: it bypasses the transport a
+  participant profile chooses (so a UDP-only profile would not be UDP-only), and a process
+  killed with -9 leaves its segments in /dev/shm, where `fastdds shm clean` does not look.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -120,6 +122,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <deadline><period><sec>0</sec><nanosec>4000000</nanosec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -135,6 +138,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <deadline><period><sec>0</sec><nanosec>4000000</nanosec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -153,6 +157,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -168,6 +173,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -185,6 +191,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="event">
@@ -194,6 +201,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
   </profiles>

@@ -190,21 +190,24 @@ TEST_F(PaperRun, AgreesWithTheLockstepSimulator) {
 
 class Kill : public ::testing::Test {
  protected:
-  // Starts a run, kills the slave 1.5 s into it, waits for the end.
+  // Starts a run, kills the slave 1.5 s into it, waits for the end. Without restart it runs
+  // on the default profile (SHM + UDP), so the SHM leftovers of a killed process are tested.
   void kill_slave(bool restart, int domain) {
     dir_ = temp_dir(restart ? "kill-restart" : "kill");
-    std::vector<std::string> args = {"run",
-                                     paper_yaml(),
-                                     "--quiet",
-                                     "--out",
-                                     (dir_ / "run").string(),
-                                     "--set",
-                                     "duration_s=4",
-                                     "--set",
-                                     "dds.participant_profile=loopback_udp",
-                                     "--set",
-                                     "dds.domain=" + std::to_string(domain)};
+    std::vector<std::string> args = {
+        "run",
+        paper_yaml(),
+        "--quiet",
+        "--out",
+        (dir_ / "run").string(),
+        "--set",
+        "duration_s=4",
+        "--set",
+        std::string("dds.participant_profile=") + (restart ? "loopback_udp" : "loopback"),
+        "--set",
+        "dds.domain=" + std::to_string(domain)};
     if (restart) args.push_back("--restart");
+    const auto shm_before = shm_files();
     test::Tether run(args);
     ASSERT_TRUE(run.wait_for("from epoch ", 60)) << run.output();
     ASSERT_TRUE(run.wait_for("\n", 5));
@@ -221,6 +224,10 @@ class Kill : public ::testing::Test {
     exit_code_ = run.wait_exit(60);
     output_ = run.output();
     summary_ = test::read_text((dir_ / "run/summary.json").string());
+    // The killed process could not clean up; the launcher must have.
+    for (const auto& f : shm_files()) {
+      if (!shm_before.count(f)) left_in_shm_.push_back(f);
+    }
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
@@ -254,6 +261,7 @@ class Kill : public ::testing::Test {
   }
 
   fs::path dir_;
+  std::vector<std::string> left_in_shm_;
   double kill_s_ = 0.0;
   int exit_code_ = -1;
   std::string output_;
@@ -273,6 +281,7 @@ TEST_F(Kill, SlaveKilledPutsControllerAndMasterInSafeModeWithinTenMsAndRestartRe
   EXPECT_LE(mst - kill_s_, 0.010);
   EXPECT_GE(json_number(summary_, "safe_episodes", "controller"), 1);
   // Data flows again from the restarted slave: both leave safe mode by themselves.
+  EXPECT_TRUE(left_in_shm_.empty()) << left_in_shm_.size() << " files left in /dev/shm";
   EXPECT_TRUE(recovered("controller", 1.5));
   EXPECT_TRUE(recovered("master", 1.5));
   EXPECT_TRUE(recovered("slave", 1.5));
@@ -287,6 +296,7 @@ TEST_F(Kill, SlaveKilledWithoutRestartFailsTheRunAndSaysWhich) {
   const double ctl = first_safe("controller", 0.5e-3);
   ASSERT_TRUE(std::isfinite(ctl));
   EXPECT_LE(ctl - kill_s_, 0.010);
+  EXPECT_TRUE(left_in_shm_.empty()) << left_in_shm_.size() << " files left in /dev/shm";
   for (const char* c : {"operator", "master", "environment", "controller", "relay"}) {
     EXPECT_FALSE(test::alive(static_cast<pid_t>(json_number(summary_, "pid", c)))) << c;
   }

@@ -90,6 +90,18 @@ std::string member(const std::string& json, const std::string& key) {
   return json.substr(from, to - from);
 }
 
+// Fast DDS's SHM ports of a domain: /dev/shm/fastrtps_port<P> and its mutex, with P in the
+// domain's port range (7400 + 250 domain + [0, 250)).
+void remove_domain_ports(int domain) {
+  const int base = 7400 + 250 * domain;
+  std::error_code ec;
+  for (int p = base; p < base + 250; ++p) {
+    const std::string port = "/dev/shm/fastrtps_port" + std::to_string(p);
+    fs::remove(port, ec);
+    fs::remove("/dev/shm/sem.fastrtps_port" + std::to_string(p) + "_mutex", ec);
+  }
+}
+
 }  // namespace
 
 int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
@@ -213,6 +225,10 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
     if (std::system("fastdds shm clean >/dev/null 2>&1") != 0 && log) {
       log->warn("fastdds shm clean failed");
     }
+    // The dead process still counted as a user of its peers' SHM ports, so their owners could
+    // not remove them on exit, and `shm clean` does not see them as zombies. Every process of
+    // this run has been reaped and the domain is the run's own: its ports are ours to remove.
+    remove_domain_ports(d.dds.domain);
   }
 
   runtime::SimResult r;
