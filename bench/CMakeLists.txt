@@ -6,6 +6,7 @@ target_compile_definitions(tether-bench PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOU
 # tether-dds-bench: two-process latency through raw Fast DDS and the Tether host, loop wake-up
 # jitter, and the components' CPU and RSS (bench/dds/; plain main, loopback profiles only).
 add_executable(tether-dds-bench
-  dds/main.cpp dds/bench_util.cpp dds/pingpong.cpp dds/jitter.cpp dds/components.cpp)
+  dds/main.cpp dds/bench_util.cpp dds/pingpong.cpp dds/pingpong_run.cpp dds/jitter.cpp
+  dds/components.cpp)
 target_link_libraries(tether-dds-bench PRIVATE tether_dds CLI11::CLI11)
 target_compile_definitions(tether-dds-bench PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
