@@ -36,6 +36,10 @@ struct DdsSettings {
   double discovery_timeout_s = 10.0;
   // Safety: an input older than this puts the affected side in safe mode.
   double max_input_age_s = 0.006;
+  // A missed deadline (about 3 periods of silence) as a safe-mode trigger of its own. Off by
+  // default: on this 2-core VM a 3 ms scheduling stall of a producer is not rare, and a safe
+  // episode in contact costs more tracking than the stall; the input-age bound decides.
+  bool safe_on_deadline = false;
   double relay_rate_hz = 2000.0;
   // SCHED_FIFO priority of each component's loop thread (0: leave it to the default
   // scheduler). Without it a 2-core machine running six 1 kHz loops deschedules them for

@@ -72,6 +72,7 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
     if (!(s.discovery_timeout_s > 0)) m.fail("discovery_timeout_s", "must be > 0");
     s.max_input_age_s = m.number_or("max_input_age_s", s.max_input_age_s);
     if (!(s.max_input_age_s > 0)) m.fail("max_input_age_s", "must be > 0");
+    s.safe_on_deadline = m.boolean_or("safe_on_deadline", s.safe_on_deadline);
     s.relay_rate_hz = m.number_or("relay_rate_hz", s.relay_rate_hz);
     if (!(s.relay_rate_hz >= 1000 && s.relay_rate_hz <= 20000)) {
       m.fail("relay_rate_hz", "must be in [1000, 20000] (got " + to_text(s.relay_rate_hz) + ")");

@@ -83,8 +83,9 @@ void ControllerApp::tick(long k, double t) {
   // A missed deadline (no sample for about 3 periods) is unsafe until the next sample.
   const std::uint64_t md = master_raw_.status().deadline_misses.load();
   const std::uint64_t sd = slave_raw_.status().deadline_misses.load();
-  master_late_ = (master_late_ || md > master_missed_seen_) && !rm;
-  slave_late_ = (slave_late_ || sd > slave_missed_seen_) && !rs;
+  const bool on_deadline = deployment().dds.safe_on_deadline;
+  master_late_ = on_deadline && (master_late_ || md > master_missed_seen_) && !rm;
+  slave_late_ = on_deadline && (slave_late_ || sd > slave_missed_seen_) && !rs;
   master_missed_seen_ = md;
   slave_missed_seen_ = sd;
   ages_[0].update(fm, Ts);

@@ -34,7 +34,7 @@ std::size_t DeviceHost::take_inputs(double t, DeliveredCommand* out) {
   });
   const bool stale = command_age_.seen() && command_age_.age_s() > deployment().dds.max_input_age_s;
   const std::uint64_t missed = commands_.status().deadline_misses.load();
-  late_ = (late_ || missed > missed_seen_) && !fresh;
+  late_ = deployment().dds.safe_on_deadline && (late_ || missed > missed_seen_) && !fresh;
   missed_seen_ = missed;
   safe_.update(controller_safe_ || stale || late_, t,
                controller_safe_ ? "the controller is in safe mode"
