@@ -124,7 +124,6 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   const DeviceSample& ss = *in.slave;
   const bool fresh = ss.stamp > last_slave_stamp_;
   last_slave_stamp_ = std::max(last_slave_stamp_, ss.stamp);
-  last_master_stamp_ = std::max(last_master_stamp_, ms.stamp);
 
   const bool had_estimate = round_trip_.has_value();
   const double m_pred = had_estimate ? predicted_m(t_k) : 0.0;

@@ -82,7 +82,6 @@ class Controller {
   model::RoundTripEstimator round_trip_;
   model::VirtualTool tool_;
   double last_slave_stamp_ = -1e300;
-  double last_master_stamp_ = -1e300;
   double sample_time_ = 0.0;  // p of the newest sample the identification has used
   ControllerTelemetry telemetry_;
   bool restart_pending_ = false;

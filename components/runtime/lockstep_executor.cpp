@@ -37,12 +37,6 @@ SimResult LockstepExecutor::run(const std::function<void(const RecordRow&)>& sin
 
   SimResult res;
   const auto steps = static_cast<long>(std::llround(d_.duration_s / Ts));
-  const auto in_steady = [this](double t) {
-    for (const auto& w : d_.steady_windows) {
-      if (t >= w.first && t <= w.second) return true;
-    }
-    return false;
-  };
 
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * Ts;
@@ -89,16 +83,7 @@ SimResult LockstepExecutor::run(const std::function<void(const RecordRow&)>& sin
     row.tau2 = relay.imposed(RelayChannel::kSlaveToController, t);
     if (sink) sink(row);
 
-    if (t >= d_.metrics_from_s - 1e-12) {
-      res.metrics.xm_minus_xs.add(ms.x - kd.alpha_p * ss.x);
-      res.metrics.xm_minus_xt.add(ms.x - truth.x());
-      if (ss.force > 0.0) {
-        res.metrics.fh_minus_fe.add(ms.force - kd.alpha_f * ss.force);
-        if (in_steady(t)) res.metrics.fh_minus_fe_steady.add(ms.force - kd.alpha_f * ss.force);
-      }
-      if (out.telemetry.active) res.metrics.delay_model_error.add(out.telemetry.model_error);
-    }
-    if (ss.force > 0.0 && res.metrics.first_contact_s < 0.0) res.metrics.first_contact_s = t;
+    accumulate(res.metrics, d_, row);
 
     res.ticks = static_cast<std::uint64_t>(k + 1);
     res.simulated_s = t;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <vector>
 
@@ -16,36 +17,28 @@ std::vector<runtime::RecordRow> record(const runtime::Deployment& d) {
   return rows;
 }
 
+// The signals compared: physical state, commands, and the controller's inner state.
+std::array<double, 14> fields(const runtime::RecordRow& r) {
+  return {r.t,
+          r.master.x,
+          r.master.v,
+          r.master.force,
+          r.slave.x,
+          r.slave.v,
+          r.slave.force,
+          r.xt,
+          r.command.f_cm,
+          r.command.f_cs,
+          r.telemetry.m,
+          r.telemetry.q,
+          r.telemetry.theta(4),
+          r.telemetry.y(0)};
+}
+
 bool bit_identical(const runtime::RecordRow& a, const runtime::RecordRow& b) {
-  const double va[] = {a.t,
-                       a.master.x,
-                       a.master.v,
-                       a.master.force,
-                       a.slave.x,
-                       a.slave.v,
-                       a.slave.force,
-                       a.xt,
-                       a.command.f_cm,
-                       a.command.f_cs,
-                       a.telemetry.m,
-                       a.telemetry.q,
-                       a.telemetry.theta(4),
-                       a.telemetry.y(0)};
-  const double vb[] = {b.t,
-                       b.master.x,
-                       b.master.v,
-                       b.master.force,
-                       b.slave.x,
-                       b.slave.v,
-                       b.slave.force,
-                       b.xt,
-                       b.command.f_cm,
-                       b.command.f_cs,
-                       b.telemetry.m,
-                       b.telemetry.q,
-                       b.telemetry.theta(4),
-                       b.telemetry.y(0)};
-  return std::memcmp(va, vb, sizeof va) == 0;
+  const auto va = fields(a);
+  const auto vb = fields(b);
+  return std::memcmp(va.data(), vb.data(), sizeof va) == 0;
 }
 
 TEST(LockstepExecutor, SameDeploymentGivesBitIdenticalRecordings) {

@@ -108,22 +108,8 @@ runtime::SimResult merge_run(const runtime::Deployment& d, const std::string& di
     row.tau2 = relay.at(k, "tau2");
     rec.write(row);
 
-    const double t = row.t;
-    if (t >= d.metrics_from_s - 1e-12) {
-      res.metrics.xm_minus_xs.add(row.master.x - kd.alpha_p * row.slave.x);
-      res.metrics.xm_minus_xt.add(row.master.x - truth.x());
-      if (row.slave.force > 0.0) {
-        res.metrics.fh_minus_fe.add(row.master.force - kd.alpha_f * row.slave.force);
-        for (const auto& w : d.steady_windows) {
-          if (t >= w.first && t <= w.second) {
-            res.metrics.fh_minus_fe_steady.add(row.master.force - kd.alpha_f * row.slave.force);
-          }
-        }
-      }
-      if (tm.active) res.metrics.delay_model_error.add(tm.model_error);
-    }
-    if (row.slave.force > 0.0 && res.metrics.first_contact_s < 0.0) res.metrics.first_contact_s = t;
-    res.simulated_s = t;
+    accumulate(res.metrics, d, row);
+    res.simulated_s = row.t;
     res.ticks = static_cast<std::uint64_t>(k + 1);
   }
   rec.close();
