@@ -3,6 +3,7 @@ add_library(tether_runtime
   yaml_reader.cpp
   deployment_loader.cpp
   deployment_dds.cpp
+  deployment_topology.cpp
   rtt_trace_file.cpp
   recorder.cpp
   lockstep_executor.cpp
@@ -27,5 +28,14 @@ add_library(tether_dds
 target_link_libraries(tether_dds PUBLIC tether_runtime tether_idl)
 
 # The launcher of `tether run`: processes, the protocol, merging their tables.
-add_library(tether_launch launch/child_process.cpp launch/launcher.cpp launch/merge.cpp)
+add_library(tether_launch
+  launch/child_process.cpp
+  launch/process_set.cpp
+  launch/component_stats.cpp
+  launch/clock_offsets.cpp
+  launch/host_check.cpp
+  launch/launcher.cpp
+  launch/deploy.cpp
+  launch/merge.cpp
+)
 target_link_libraries(tether_launch PUBLIC tether_runtime)

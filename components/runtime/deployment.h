@@ -13,6 +13,7 @@
 #include "environment/environment.h"
 #include "operator/operator.h"
 #include "relay/relay.h"
+#include "runtime/topology.h"
 
 namespace tether::runtime {
 
@@ -85,6 +86,7 @@ struct Deployment {
   ControllerParams controller;
   std::string relay_description;  // how tau1 and tau2 were given, for the summary
   DdsSettings dds;
+  Topology topology;  // hosts and placement; empty: this machine only
 };
 
 }  // namespace tether::runtime

@@ -33,8 +33,9 @@ int line(const YAML::Node& n) {
 
 }  // namespace
 
-DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
+DdsSettings parse_dds(const MapReader& top, const std::string& base_dir, bool hosts_declared) {
   DdsSettings s;
+  if (hosts_declared) s.participant_profile = "lan";
   s.source_file = top.source().file;
   std::string qos = (fs::path(base_dir) / ".." / "qos" / "tether.xml").string();
   for (const auto& r : kTopicRoles) s.topics.emplace_back(r.role, r.default_name);
@@ -56,6 +57,9 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
     }
     s.participant_profile = m.text_or("participant_profile", s.participant_profile);
     s.interface_address = m.text_or("interface_address", "");
+    if (hosts_declared && !s.interface_address.empty()) {
+      m.fail("interface_address", "with hosts: declared, each host's address is used instead");
+    }
     in_addr a{};
     if (!s.interface_address.empty() && inet_pton(AF_INET, s.interface_address.c_str(), &a) != 1) {
       m.fail("interface_address", "must be an IPv4 address (got '" + s.interface_address + "')");

@@ -16,6 +16,8 @@ extern const TopicRole kTopicRoles[];
 extern const std::size_t kTopicRoleCount;
 
 // Reads `dds:` (optional as a whole; every key has a default). `base` resolves qos_file.
-DdsSettings parse_dds(const MapReader& top, const std::string& base_dir);
+// With hosts declared the participant profile defaults to `lan` and the interface address
+// comes from each host, not from dds.interface_address.
+DdsSettings parse_dds(const MapReader& top, const std::string& base_dir, bool hosts_declared);
 
 }  // namespace tether::runtime

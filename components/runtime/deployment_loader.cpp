@@ -10,6 +10,7 @@
 #include "model/known_delay.h"
 #include "model/raised_cosine.h"
 #include "runtime/deployment_dds.h"
+#include "runtime/deployment_topology.h"
 #include "runtime/rtt_trace_file.h"
 
 namespace tether::runtime {
@@ -232,6 +233,8 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
   const MapReader top(src, root, "");
   Deployment d;
   d.source_path = path;
+  // First: it takes each component's `host:` out of its section.
+  d.topology = parse_topology(top, root);
   d.name = top.text_or("name", fs::path(path).stem().string());
   d.period_s = top.number_or("period_s", 1e-3);
   if (!(d.period_s > 0.0)) top.fail("period_s", "must be > 0 (got " + to_text(d.period_s) + ")");
@@ -420,7 +423,7 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
     m.finish();
     validate_at(m, c);
   }
-  d.dds = parse_dds(top, base.string());
+  d.dds = parse_dds(top, base.string(), d.topology.distributed());
   d.master.initial_command = d.controller.u_init(1);
   d.slave.initial_command = d.controller.u_init(0);
   top.finish();

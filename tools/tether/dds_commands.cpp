@@ -3,11 +3,15 @@
 #include <signal.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 
 #include "runtime/dds/component_app.h"
 #include "runtime/deployment_loader.h"
+#include "runtime/deployment_topology.h"
+#include "runtime/launch/deploy.h"
+#include "runtime/launch/host_check.h"
 #include "runtime/launch/launcher.h"
 
 namespace tether::cli {
@@ -69,6 +73,67 @@ int run_run(const RunOptions& o, const std::string& self_exe) {
   lo.quiet = o.quiet;
   try {
     return launch::run_distributed(d, lo);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int run_launch(const LaunchHostOptions& o, const std::string& self_exe) {
+  runtime::Deployment d;
+  std::string resolved;
+  if (!load(o.deployment, o.overrides, d, &resolved)) return 2;
+  const runtime::Host* h = d.topology.find(o.host);
+  if (!h) {
+    std::string names;
+    for (const auto& x : d.topology.hosts) names += (names.empty() ? "" : ", ") + x.name;
+    std::cerr << "error: " << o.deployment << ": --host " << o.host << ": not a declared host"
+              << (names.empty() ? " (the deployment has no hosts:)" : " (hosts: " + names + ")")
+              << "\n";
+    return 2;
+  }
+  const std::string bad = launch::check_host_interface(d, *h);
+  if (!bad.empty()) {
+    std::cerr << "error: " << bad << "\n";
+    return 2;
+  }
+  launch::LaunchOptions lo;
+  lo.self_exe = self_exe;
+  lo.deployment = o.deployment;
+  lo.overrides = o.overrides;
+  lo.resolved_yaml = resolved;
+  lo.out = o.out;
+  lo.restart = o.restart;
+  lo.quiet = true;
+  lo.host = o.host;
+  try {
+    return launch::run_distributed(d, lo);
+  } catch (const std::exception& e) {
+    std::cerr << "error: host " << o.host << ": " << e.what() << "\n";
+    std::printf("FAILED %s\n", e.what());
+    return 1;
+  }
+}
+
+int run_deploy(const DeployOptions& o, const std::string& self_exe) {
+  runtime::Deployment d;
+  std::string resolved;
+  if (!load(o.deployment, o.overrides, d, &resolved)) return 2;
+  if (!d.topology.distributed()) {
+    std::cerr << "error: " << o.deployment
+              << ": deploy needs hosts: (for one machine use `tether run`)\n";
+    return 2;
+  }
+  launch::DeployOptions lo;
+  lo.self_exe = self_exe;
+  lo.deployment = o.deployment;
+  lo.overrides = o.overrides;
+  lo.resolved_yaml = resolved;
+  lo.out = o.out;
+  lo.restart = o.restart;
+  lo.quiet = o.quiet;
+  try {
+    return launch::run_deploy(d, lo);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -21,7 +21,27 @@ struct ComponentOptions {
   std::string run_dir;
 };
 
+// `tether launch FILE --host NAME`: the components of one host (run by `tether deploy`).
+struct LaunchHostOptions {
+  std::string deployment;
+  std::string host;
+  std::string out;
+  std::vector<std::string> overrides;
+  bool restart = false;
+};
+
+// `tether deploy FILE`: every host through its runner.
+struct DeployOptions {
+  std::string deployment;
+  std::string out;
+  std::vector<std::string> overrides;
+  bool restart = false;
+  bool quiet = false;
+};
+
 int run_run(const RunOptions& o, const std::string& self_exe);
+int run_launch(const LaunchHostOptions& o, const std::string& self_exe);
+int run_deploy(const DeployOptions& o, const std::string& self_exe);
 int run_component(const ComponentOptions& o);
 
 }  // namespace tether::cli

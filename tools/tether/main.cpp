@@ -14,7 +14,8 @@
 namespace {
 
 int run(int argc, char** argv) {
-  for (const char* name : {"sim", "run"}) spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
+  for (const char* name : {"sim", "run", "deploy"})
+    spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
 
   CLI::App app{"Tether: bilateral teleoperation over networks whose delay varies"};
   app.require_subcommand(1);
@@ -46,6 +47,30 @@ int run(int argc, char** argv) {
                     "Restart a component that dies instead of failing the run");
   run_cmd->add_flag("--quiet", run.quiet, "Print only the run folder's path");
 
+  tether::cli::LaunchHostOptions lh;
+  CLI::App* launch_cmd = app.add_subcommand(
+      "launch",
+      "Run the components of one of a deployment's hosts; started by `tether deploy` "
+      "on that host through its runner (speaks a line protocol on stdin/stdout)");
+  launch_cmd->add_option("FILE", lh.deployment, "Deployment YAML file")->required();
+  launch_cmd->add_option("--host", lh.host, "The host, by its name under hosts:")->required();
+  launch_cmd->add_option("--out", lh.out, "This host's part of the run folder");
+  launch_cmd->add_option("--set", lh.overrides, "Override a deployment key")
+      ->type_name("KEY=VALUE");
+  launch_cmd->add_flag("--restart", lh.restart, "Restart a component that dies");
+
+  tether::cli::DeployOptions dep;
+  CLI::App* deploy_cmd = app.add_subcommand(
+      "deploy",
+      "Run a deployment across the machines its hosts: name, each through its runner "
+      "(default ssh), and gather one run folder");
+  deploy_cmd->add_option("FILE", dep.deployment, "Deployment YAML file with hosts:")->required();
+  deploy_cmd->add_option("--out", dep.out, "Run folder to write (default runs/<deployment>-<UTC>)");
+  deploy_cmd->add_option("--set", dep.overrides, "Override a deployment key by its dotted path")
+      ->type_name("KEY=VALUE");
+  deploy_cmd->add_flag("--restart", dep.restart, "Restart a component that dies");
+  deploy_cmd->add_flag("--quiet", dep.quiet, "Print only the run folder's path");
+
   tether::cli::ComponentOptions comp;
   CLI::App* comp_cmd =
       app.add_subcommand("component",
@@ -68,6 +93,13 @@ int run(int argc, char** argv) {
                                 n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv[0]);
   }
   if (comp_cmd->parsed()) return tether::cli::run_component(comp);
+  if (launch_cmd->parsed() || deploy_cmd->parsed()) {
+    char self[PATH_MAX] = {};
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    const std::string exe = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv[0];
+    return launch_cmd->parsed() ? tether::cli::run_launch(lh, exe)
+                                : tether::cli::run_deploy(dep, exe);
+  }
   return 2;
 }
 

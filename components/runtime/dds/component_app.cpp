@@ -17,7 +17,7 @@ namespace tether::dds {
 
 std::atomic<bool> ComponentApp::stop_{false};
 
-DdsProfiles profiles_of(const runtime::Deployment& d) {
+DdsProfiles profiles_of(const runtime::Deployment& d, const std::string& component) {
   DdsProfiles p;
   p.qos_file = d.dds.qos_file;
   p.participant_profile = d.dds.participant_profile;
@@ -26,8 +26,38 @@ DdsProfiles profiles_of(const runtime::Deployment& d) {
   p.event_profile = d.dds.event_profile;
   p.domain = d.dds.domain;
   p.interface_address = d.dds.interface_address;
+  const runtime::Topology& t = d.topology;
+  const runtime::Host* h = component.empty() ? nullptr : t.host_of(component);
+  if (!h) return p;
+  p.interface_address = h->address;
+  switch (t.discovery.mode) {
+    case runtime::DiscoveryMode::kMulticast:
+      p.discovery = DdsProfiles::Discovery::kMulticast;
+      break;
+    case runtime::DiscoveryMode::kPeers:
+      p.discovery = DdsProfiles::Discovery::kPeers;
+      for (const auto& x : t.hosts) p.peers.push_back(x.address);
+      break;
+    case runtime::DiscoveryMode::kServer:
+      p.discovery = DdsProfiles::Discovery::kClient;
+      p.server_address = t.find(t.discovery.server_host)->address;
+      p.server_port = t.discovery.server_port;
+      break;
+  }
   return p;
 }
+
+namespace {
+
+// The network namespace this process runs in, as the kernel names it ("net:[4026531840]"):
+// under `deploy` with netns runners it shows which host a component really ran on.
+std::string network_namespace() {
+  char buf[64] = {};
+  const ssize_t n = readlink("/proc/self/ns/net", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "";
+}
+
+}  // namespace
 
 ComponentApp::ComponentApp(const runtime::Deployment& d, std::string name, std::string run_dir)
     : d_(d), name_(std::move(name)), run_dir_(std::move(run_dir)) {
@@ -46,7 +76,7 @@ ComponentApp::ComponentApp(const runtime::Deployment& d, std::string name, std::
                  std::strerror(rc));
     }
   }
-  ctx_ = std::make_unique<DdsContext>(profiles_of(d), "tether/" + name_);
+  ctx_ = std::make_unique<DdsContext>(profiles_of(d, name_), "tether/" + name_);
   health_ = std::make_unique<HealthWriter>(*ctx_, topic("health"), event());
   health_msg_.name(name_);
 }
@@ -109,6 +139,7 @@ int ComponentApp::run() {
   say("READY");
   std::int64_t epoch = 0;
   if (!wait_for_start(epoch)) return 3;
+  epoch_ns_ = epoch;
 
   set_minimal_timer_slack();
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_s() * 1e9));
@@ -145,8 +176,16 @@ int ComponentApp::run() {
        << ",\n  \"samples_out\": " << samples_out_
        << ",\n  \"max_input_age_ms\": " << max_input_age_s_ * 1e3
        << ",\n  \"loop_missed_periods\": " << loop_missed_
-       << ",\n  \"loop_max_late_ms\": " << loop_max_late_ms_ << (stats.empty() ? "" : ",\n")
-       << stats << "\n}\n";
+       << ",\n  \"loop_max_late_ms\": " << loop_max_late_ms_ << ",\n  \"netns\": \""
+       << network_namespace() << "\",\n  \"address\": \"" << ctx_->profiles().interface_address
+       << "\",\n  \"transit\": {";
+    for (std::size_t i = 0; i < transits_.size(); ++i) {
+      const TransitStats& tr = *transits_[i].second;
+      js << (i ? ", " : "") << "\"" << transits_[i].first << "\": {\"n\": " << tr.n
+         << ", \"min_s\": " << (tr.n ? tr.min_s : 0.0)
+         << ", \"mean_s\": " << (tr.n ? tr.sum_s / static_cast<double>(tr.n) : 0.0) << "}";
+    }
+    js << "}" << (stats.empty() ? "" : ",\n") << stats << "\n}\n";
   }
   say("DONE");
   return 0;

@@ -34,7 +34,9 @@ enum class HealthState : std::uint8_t {
   kStopped = 4
 };
 
-DdsProfiles profiles_of(const runtime::Deployment& d);
+// The profiles and network of one component's participant (its host's, when hosts are
+// declared); `component` empty: the deployment-wide ones, for checking the profile file.
+DdsProfiles profiles_of(const runtime::Deployment& d, const std::string& component = "");
 
 // Staleness of one input stream, in ticks since it last brought something new.
 class InputAge {
@@ -101,6 +103,8 @@ class ComponentApp {
   const std::string& delayed() const { return d_.dds.delayed_profile; }
   const std::string& event() const { return d_.dds.event_profile; }
   spdlog::logger& log() { return *log_; }
+  // Seconds since the run's epoch on this host's clock, now (not the tick's nominal time).
+  double clock_s() const { return static_cast<double>(monotonic_ns() - epoch_ns_) * 1e-9; }
   std::shared_ptr<spdlog::logger> logger() { return log_; }
   void say(const std::string& line);  // one protocol line to the launcher
 
@@ -120,6 +124,9 @@ class ComponentApp {
   virtual std::string finish(const std::string& csv_path) = 0;
 
   void publish_health(HealthState s, double t);
+  // Reports a reader's transit stats in the stats file under its topic role (the launcher
+  // pairs opposite hops into clock offsets between hosts).
+  void watch_transit(const char* role, const TransitStats& t) { transits_.emplace_back(role, &t); }
   void count_in(std::uint64_t n = 1) { samples_in_ += n; }
   void count_out(std::uint64_t n = 1) { samples_out_ += n; }
   std::uint64_t deadline_misses_ = 0;  // derived classes add their readers' counts at the end
@@ -142,6 +149,8 @@ class ComponentApp {
   std::uint64_t samples_out_ = 0;
   std::uint64_t loop_missed_ = 0;
   double loop_max_late_ms_ = 0.0;
+  std::vector<std::pair<const char*, const TransitStats*>> transits_;
+  std::int64_t epoch_ns_ = 0;
 };
 
 // Creates the application object of a component by name (operator, master, slave,

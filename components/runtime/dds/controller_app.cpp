@@ -44,7 +44,12 @@ ControllerApp::ControllerApp(const runtime::Deployment& d, const std::string& ru
               "y1",
               "y2",
               "sample_stamp"},
-             ticks()) {}
+             ticks()) {
+  watch_transit("master_state_delayed", master_delayed_.transit());
+  watch_transit("slave_state_delayed", slave_delayed_.transit());
+  watch_transit("master_state", master_raw_.transit());
+  watch_transit("slave_state", slave_raw_.transit());
+}
 
 bool ControllerApp::matched() const {
   return master_delayed_.status().matched > 0 && slave_delayed_.status().matched > 0 &&

@@ -1,9 +1,12 @@
 #include "runtime/dds/dds_context.h"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/common/Locator.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/attributes/ParticipantAttributes.h>
 #include <fastrtps/attributes/PublisherAttributes.h>
 #include <fastrtps/attributes/SubscriberAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
@@ -63,6 +66,43 @@ void bind_udp_to(fdds::DomainParticipantQos& qos, const std::string& address) {
   }
 }
 
+namespace {
+
+eprosima::fastrtps::rtps::Locator_t udp_locator(const std::string& address, int port) {
+  eprosima::fastrtps::rtps::Locator_t l;
+  l.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(l, address);
+  l.port = static_cast<std::uint32_t>(port);  // 0: Fast DDS fills in the domain's ports
+  return l;
+}
+
+}  // namespace
+
+void apply_network(fdds::DomainParticipantQos& qos, const DdsProfiles& p) {
+  if (!p.interface_address.empty()) bind_udp_to(qos, p.interface_address);
+  using D = DdsProfiles::Discovery;
+  if (p.discovery == D::kProfile || p.discovery == D::kMulticast) return;
+  auto& b = qos.wire_protocol().builtin;
+  // An explicit metatraffic unicast locator turns multicast discovery off.
+  b.metatrafficUnicastLocatorList.clear();
+  b.metatrafficUnicastLocatorList.push_back(udp_locator(p.interface_address, 0));
+  b.metatrafficMulticastLocatorList.clear();
+  if (p.discovery == D::kPeers) {
+    b.initialPeersList.clear();
+    for (const auto& a : p.peers) b.initialPeersList.push_back(udp_locator(a, 0));
+    return;
+  }
+  // A client of the discovery server `fastdds discovery -i 0` starts: its GUID prefix is the
+  // default one of server id 0.
+  eprosima::fastrtps::rtps::RemoteServerAttributes server;
+  eprosima::fastrtps::rtps::get_server_client_default_guidPrefix(0, server.guidPrefix);
+  server.metatrafficUnicastLocatorList.push_back(udp_locator(p.server_address, p.server_port));
+  b.discovery_config.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+  b.discovery_config.m_DiscoveryServers.clear();
+  b.discovery_config.m_DiscoveryServers.push_back(server);
+  b.initialPeersList.clear();
+}
+
 DdsContext::DdsContext(const DdsProfiles& profiles, const std::string& participant_name)
     : profiles_(profiles) {
   check_profiles(profiles_);
@@ -73,7 +113,7 @@ DdsContext::DdsContext(const DdsProfiles& profiles, const std::string& participa
     throw DdsError("participant profile '" + profiles_.participant_profile + "' unreadable");
   }
   qos.name(participant_name);
-  if (!profiles_.interface_address.empty()) bind_udp_to(qos, profiles_.interface_address);
+  apply_network(qos, profiles_);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(profiles_.domain), qos);
   if (!participant_) throw DdsError("cannot create participant " + participant_name);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

@@ -12,6 +12,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace tether::dds {
 
@@ -30,7 +31,16 @@ struct DdsProfiles {
   std::string event_profile;        // data writer/reader profile of events and health
   int domain = 0;
   std::string interface_address;  // bind UDP to this interface (empty: as the profile says)
+  // Across hosts (a deployment with hosts:); on one machine the profile decides alone.
+  enum class Discovery { kProfile, kMulticast, kPeers, kClient } discovery = Discovery::kProfile;
+  std::vector<std::string> peers;  // kPeers: every host's address
+  std::string server_address;      // kClient: the discovery server
+  int server_port = 0;
 };
+
+// Applies the deployment's discovery mode and interface to a participant QoS read from the
+// profile: the addresses are the deployment's, which a shared XML file cannot know.
+void apply_network(fdds::DomainParticipantQos& qos, const DdsProfiles& p);
 
 // Restricts every UDPv4 transport of the participant QoS to `address`. The descriptors are
 // copied first: the XML parser shares them between participants.

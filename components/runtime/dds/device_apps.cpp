@@ -11,7 +11,9 @@ DeviceHost::DeviceHost(const runtime::Deployment& d, const std::string& name,
       health_in_(ctx(), topic("health"), event()),
       state_out_(ctx(), topic(state_role), periodic()),
       safe_(logger()),
-      table_({"k", "t", "x", "v", "force", "command_seq", "safe"}, ticks()) {}
+      table_({"k", "t", "x", "v", "force", "command_seq", "safe"}, ticks()) {
+  watch_transit(command_role, commands_.transit());
+}
 
 bool DeviceHost::matched_base() const {
   return commands_.status().matched > 0 && state_out_.matched() > 0;

@@ -20,6 +20,23 @@ namespace tether::dds {
 
 enum class ReadResult { kNoData, kOldData, kNewData };
 
+// Apparent one-way transit of a topic's samples: the reader's reception stamp minus the
+// writer's source stamp, both Fast DDS wall-clock stamps of their own hosts. Across hosts it
+// includes their clock offset; paired with the reverse hop it estimates that offset.
+struct TransitStats {
+  double min_s = 1e300;
+  double sum_s = 0.0;
+  std::uint64_t n = 0;
+  void add(const fdds::SampleInfo& info) {
+    const double d =
+        static_cast<double>(info.reception_timestamp.to_ns() - info.source_timestamp.to_ns()) *
+        1e-9;
+    if (d < min_s) min_s = d;
+    sum_s += d;
+    ++n;
+  }
+};
+
 class WriterStatus : public fdds::DataWriterListener {
  public:
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
@@ -87,6 +104,7 @@ class Reader {
     fdds::SampleInfo info;
     while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      transit_.add(info);
       latest_ = scratch_;
       got = true;
       ++received_;
@@ -104,6 +122,7 @@ class Reader {
     fdds::SampleInfo info;
     while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      transit_.add(info);
       f(scratch_);
       ++n;
       ++received_;
@@ -115,6 +134,7 @@ class Reader {
   const ReaderStatus& status() const { return status_; }
   std::uint64_t received() const { return received_; }
   const std::string& topic() const { return topic_; }
+  const TransitStats& transit() const { return transit_; }
   fdds::DataReader* raw() const { return reader_; }
 
  private:
@@ -123,6 +143,7 @@ class Reader {
   fdds::DataReader* reader_ = nullptr;
   T scratch_;
   T latest_;
+  TransitStats transit_;
   bool has_ = false;
   std::uint64_t received_ = 0;
 };

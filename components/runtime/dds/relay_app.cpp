@@ -18,7 +18,11 @@ RelayApp::RelayApp(const runtime::Deployment& d, const std::string& run_dir)
       stamps_out_(ctx(), topic("relay_stamps"), periodic()),
       due_(d.relay.capacity),
       table_({"k", "t", "tau1", "tau2"},
-             static_cast<long>(std::llround(d.duration_s / d.period_s))) {}
+             static_cast<long>(std::llround(d.duration_s / d.period_s))) {
+  watch_transit("command", command_in_.transit());
+  watch_transit("master_state", master_in_.transit());
+  watch_transit("slave_state", slave_in_.transit());
+}
 
 bool RelayApp::matched() const {
   return command_in_.status().matched > 0 && master_in_.status().matched > 0 &&
@@ -51,14 +55,22 @@ void RelayApp::tick(long k, double now) {
   const double ctl_phase = deployment().dds.controller_phase;
   // Ingress: the network's clock starts when the producer sent the sample, not when it
   // reached us, so transport to the relay is part of the shaped delay.
+  // Across hosts the producer's stamp is on its clock: one that runs ahead of ours would put
+  // the send after our receipt. A sample is never sent after it arrived: clamp, and count.
+  const double received = clock_s();
+  const auto ingress = [&](double stamp) {
+    if (stamp <= received) return stamp;
+    ++future_stamps_;
+    return received;
+  };
   count_in(command_in_.take_each([&](const tether_msgs::Command& c) {
-    relay_.send_command(from_wire(c), c.sent_at() + ctl_phase * Ts);
+    relay_.send_command(from_wire(c), ingress(c.sent_at() + ctl_phase * Ts));
   }));
   count_in(master_in_.take_each([&](const tether_msgs::DeviceState& s) {
-    relay_.send_master_state(from_wire(s), s.stamp());
+    relay_.send_master_state(from_wire(s), ingress(s.stamp()));
   }));
   count_in(slave_in_.take_each([&](const tether_msgs::DeviceState& s) {
-    relay_.send_slave_state(from_wire(s), s.stamp());
+    relay_.send_slave_state(from_wire(s), ingress(s.stamp()));
   }));
 
   const double dev_h = horizon(now, 0.0);
@@ -102,6 +114,7 @@ std::string RelayApp::finish(const std::string& csv) {
   deadline_misses_ += command_in_.status().deadline_misses.load();
   table_.write_csv(csv);
   return "  \"late\": " + std::to_string(late_) +
+         ",\n  \"future_stamps\": " + std::to_string(future_stamps_) +
          ",\n  \"overflowed\": " + std::to_string(relay_.overflowed());
 }
 

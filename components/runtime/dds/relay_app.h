@@ -45,7 +45,8 @@ class RelayApp final : public ComponentApp {
   tether_msgs::DeviceState state_msg_;
   tether_msgs::RelayStamp stamp_msg_;
   std::vector<DeliveredCommand> due_;
-  std::uint64_t late_ = 0;  // samples that reached the relay after they were due
+  std::uint64_t late_ = 0;           // samples that reached the relay after they were due
+  std::uint64_t future_stamps_ = 0;  // stamps ahead of our clock at receipt (clamped)
   Table table_;
 };
 

@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -16,7 +18,7 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, std:
 
 ChildProcess::~ChildProcess() {
   if (running()) {
-    ::kill(pid_, SIGKILL);
+    ::kill(own_group_ ? -pid_ : pid_, SIGKILL);
     waitpid(pid_, nullptr, 0);
   }
   if (in_fd_ >= 0) close(in_fd_);
@@ -42,12 +44,17 @@ void ChildProcess::start() {
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    // Dies with its parent: a launcher killed with -9 leaves no component running.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (own_group_) setpgid(0, 0);
     dup2(in[0], 0);
     dup2(out[1], 1);
     dup2(log, 2);
-    execv(args[0], args.data());
+    execvp(args[0], args.data());
+    std::fprintf(stderr, "cannot run %s: %s\n", args[0], std::strerror(errno));
     _exit(127);
   }
+  if (own_group_) setpgid(pid, pid);  // both sides, so a signal sent at once finds the group
   close(in[0]);
   close(out[1]);
   close(log);
@@ -81,7 +88,12 @@ void ChildProcess::read_lines(std::vector<std::string>& lines) {
 }
 
 void ChildProcess::signal(int sig) const {
-  if (running()) ::kill(pid_, sig);
+  if (running()) ::kill(own_group_ ? -pid_ : pid_, sig);
+}
+
+void ChildProcess::close_stdin() {
+  if (in_fd_ >= 0) close(in_fd_);
+  in_fd_ = -1;
 }
 
 bool ChildProcess::reap() {

@@ -17,8 +17,12 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  void start();                        // throws std::runtime_error
+  // In a process group of its own: signals reach everything it started (a runner's
+  // children), and a Ctrl-C at the terminal reaches only the launcher, which stops it.
+  void set_own_group() { own_group_ = true; }
+  void start();                        // throws std::runtime_error; argv[0] looked up in PATH
   bool send(const std::string& line);  // one line on its stdin
+  void close_stdin();                  // EOF on its stdin
   // Reads what is available on its stdout; complete lines are appended to `lines`.
   void read_lines(std::vector<std::string>& lines);
   int stdout_fd() const { return out_fd_; }
@@ -48,6 +52,7 @@ class ChildProcess {
   int status_ = 0;
   rusage usage_{};
   double cpu_before_ = 0.0;  // of earlier incarnations, after a restart
+  bool own_group_ = false;
 };
 
 }  // namespace tether::launch

@@ -7,15 +7,20 @@
 
 #include <atomic>
 #include <chrono>
-#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
-#include "runtime/launch/child_process.h"
+#include "runtime/deployment_topology.h"
+#include "runtime/launch/clock_offsets.h"
+#include "runtime/launch/component_stats.h"
+#include "runtime/launch/host_check.h"
 #include "runtime/launch/merge.h"
+#include "runtime/launch/process_set.h"
 #include "runtime/run_folder.h"
 
 namespace tether::launch {
@@ -31,63 +36,10 @@ void on_signal(int) {
   g_interrupted.store(true);
 }
 
-std::int64_t now_ns() {
+std::int64_t realtime_ns() {
   timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(CLOCK_REALTIME, &ts);
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-using Children = std::vector<std::unique_ptr<ChildProcess>>;
-
-// Polls the children's stdout for up to `ms`, returning the lines each printed.
-std::vector<std::pair<ChildProcess*, std::string>> poll_lines(Children& cs, int ms) {
-  std::vector<pollfd> fds;
-  for (auto& c : cs) {
-    if (c->running()) fds.push_back({c->stdout_fd(), POLLIN, 0});
-  }
-  if (!fds.empty()) poll(fds.data(), fds.size(), ms);
-  std::vector<std::pair<ChildProcess*, std::string>> out;
-  for (auto& c : cs) {
-    std::vector<std::string> lines;
-    c->read_lines(lines);
-    for (auto& l : lines) out.emplace_back(c.get(), l);
-  }
-  return out;
-}
-
-// SIGTERM, then SIGKILL after `grace_s`; reaps everything. No process is left behind.
-void stop_all(Children& cs, double grace_s) {
-  for (auto& c : cs) c->signal(SIGTERM);
-  const std::int64_t until = now_ns() + static_cast<std::int64_t>(grace_s * 1e9);
-  for (;;) {
-    bool all = true;
-    for (auto& c : cs) all = c->reap() && all;
-    if (all) return;
-    if (now_ns() > until) break;
-    poll_lines(cs, 20);
-  }
-  for (auto& c : cs) {
-    if (c->running()) {
-      c->signal(SIGKILL);
-      while (!c->reap()) poll(nullptr, 0, 5);
-    }
-  }
-}
-
-std::string read_file(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// The member of a component's stats JSON, or "null".
-std::string member(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\": ");
-  if (at == std::string::npos) return "null";
-  const auto from = at + key.size() + 4;
-  const auto to = json.find_first_of(",\n}", from);
-  return json.substr(from, to - from);
 }
 
 // Fast DDS's SHM ports of a domain: /dev/shm/fastrtps_port<P> and its mutex, with P in the
@@ -102,6 +54,39 @@ void remove_domain_ports(int domain) {
   }
 }
 
+// The protocol to `deploy` (launch mode only): one line on stdout, flushed at once.
+class Parent {
+ public:
+  explicit Parent(bool present) : present_(present) {
+    if (present_) in_ = std::make_unique<LineInput>(0);
+  }
+  bool present() const { return present_; }
+  void tell(const std::string& line) const {
+    if (!present_) return;
+    std::fprintf(stdout, "%s\n", line.c_str());
+    std::fflush(stdout);
+  }
+  LineInput* input() { return in_.get(); }
+  // STOP, or stdin closed: deploy is gone or wants us to stop.
+  bool stopping(const std::vector<std::string>& lines) const {
+    if (!present_) return false;
+    for (const auto& l : lines) {
+      if (l == "STOP") return true;
+    }
+    return in_->eof();
+  }
+
+ private:
+  bool present_;
+  std::unique_ptr<LineInput> in_;
+};
+
+std::string json_list(const std::vector<std::string>& xs) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < xs.size(); ++i) s += (i ? ", \"" : "\"") + xs[i] + "\"";
+  return s + "]";
+}
+
 }  // namespace
 
 int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
@@ -111,56 +96,123 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   signal(SIGPIPE, SIG_IGN);
+  Parent parent(!o.host.empty());
+  const runtime::Host* host = parent.present() ? d.topology.find(o.host) : nullptr;
+  std::vector<std::string> names;
+  for (const char* c : kComponents) {
+    if (!host || d.topology.host_of(c) == host) names.push_back(c);
+  }
 
   runtime::RunFolder folder(o.out.empty() ? runtime::RunFolder::default_path(d.name) : o.out);
   const std::string dir = folder.file("");
   fs::create_directories(folder.file("logs"));
   {
     std::ofstream y(folder.file("deployment.resolved.yaml"));
-    y << "# " << d.name << ": as run by `tether run`, with every --set applied.\n"
+    y << "# " << d.name << ": as run by `tether " << (host ? "launch" : "run")
+      << "`, with every --set applied.\n"
       << o.resolved_yaml << "\n";
   }
 
   Children cs;
-  for (const char* name : kComponents) {
+  LogTail tail;
+  for (const std::string& name : names) {
     std::vector<std::string> argv = {o.self_exe,   "component", name, "--deployment",
                                      o.deployment, "--run-dir", dir};
     for (const auto& s : o.overrides) {
       argv.push_back("--set");
       argv.push_back(s);
     }
-    cs.push_back(std::make_unique<ChildProcess>(name, argv,
-                                                folder.file(std::string("logs/") + name + ".log")));
+    const std::string log_path = folder.file("logs/" + name + ".log");
+    cs.push_back(std::make_unique<ChildProcess>(name, argv, log_path));
+    if (host) tail.follow(log_path, "");  // deploy shows them, behind the host's name
   }
+  // The discovery server, on the host the deployment names for it, before any client.
+  Children servers;
+  const runtime::Discovery& disc = d.topology.discovery;
+  if (host && disc.mode == runtime::DiscoveryMode::kServer && disc.server_host == host->name) {
+    const std::string log_path = folder.file("logs/discovery-server.log");
+    servers.push_back(std::make_unique<ChildProcess>(
+        "discovery-server",
+        std::vector<std::string>{"fastdds", "discovery", "-i", "0", "-l", host->address, "-p",
+                                 std::to_string(disc.server_port)},
+        log_path));
+    tail.follow(log_path, "[discovery-server] ");
+  }
+  const InterfaceCounters before = host ? read_counters(host->interface) : InterfaceCounters{};
   const auto wall_start = std::chrono::steady_clock::now();
-  for (auto& c : cs) c->start();
-
-  // Discovery, bounded.
   std::string failure;
+  try {
+    for (auto& s : servers) s->start();
+    for (auto& c : cs) c->start();
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+
+  // Every process of ours dead or alive, as a failure message.
+  const auto check_servers = [&]() {
+    for (auto& s : servers) {
+      if (s->reap()) failure = "the discovery server exited (" + s->how_it_ended() + ")";
+    }
+  };
+  // Discovery, bounded. Under deploy, READY comes only once every host's peers are matched.
+  std::vector<std::string> from_parent;
   {
     std::size_t ready = 0;
     const std::int64_t until =
-        now_ns() + static_cast<std::int64_t>((d.dds.discovery_timeout_s + 5) * 1e9);
+        monotonic_now_ns() + static_cast<std::int64_t>((d.dds.discovery_timeout_s + 5) * 1e9);
     while (ready < cs.size() && failure.empty()) {
-      for (auto& [c, line] : poll_lines(cs, 50)) {
+      from_parent.clear();
+      for (auto& [c, line] : poll_lines(cs, 50, parent.input(), &from_parent)) {
         if (line == "READY") ++ready;
         if (line.rfind("FAILED", 0) == 0) failure = c->name() + ": " + line;
       }
+      tail.pump(stderr);
       for (auto& c : cs) {
         if (c->reap()) failure = c->name() + " exited during discovery (" + c->how_it_ended() + ")";
       }
+      check_servers();
+      if (parent.stopping(from_parent)) failure = "stopped by deploy";
       if (g_interrupted.load()) failure = "interrupted";
-      if (now_ns() > until) failure = "discovery did not complete";
-    }
-    if (!failure.empty()) {
-      stop_all(cs, 2.0);
-      std::cerr << "error: " << d.source_path << ": " << failure
-                << " (logs in the run folder were discarded)\n";
-      return 1;
+      if (monotonic_now_ns() > until) failure = "discovery did not complete";
     }
   }
   // One epoch for all: a little ahead, so every process is sleeping on it when it comes.
-  const std::int64_t epoch = now_ns() + 200'000'000;
+  // Under deploy it comes from there as wall-clock time, the one clock hosts share.
+  std::int64_t epoch = monotonic_now_ns() + 200'000'000;
+  if (failure.empty() && parent.present()) {
+    parent.tell("READY");
+    bool started = false;
+    const std::int64_t until =
+        monotonic_now_ns() + static_cast<std::int64_t>((d.dds.discovery_timeout_s + 30) * 1e9);
+    while (!started && failure.empty()) {
+      from_parent.clear();
+      poll_lines(cs, 50, parent.input(), &from_parent);
+      for (const auto& l : from_parent) {
+        if (l.rfind("START ", 0) != 0) continue;
+        const std::int64_t wall_epoch = std::atoll(l.c_str() + 6);
+        epoch = monotonic_now_ns() + (wall_epoch - realtime_ns());
+        started = true;
+      }
+      tail.pump(stderr);
+      for (auto& c : cs) {
+        if (c->reap()) failure = c->name() + " exited before the start (" + c->how_it_ended() + ")";
+      }
+      check_servers();
+      if (!started && parent.stopping(from_parent)) failure = "stopped by deploy";
+      if (g_interrupted.load()) failure = "interrupted";
+      if (monotonic_now_ns() > until) failure = "no START from deploy";
+    }
+  }
+  if (!failure.empty()) {
+    stop_all(cs, 2.0);
+    stop_all(servers, 2.0);
+    tail.pump(stderr);
+    const std::string where = host ? " (host " + host->name + ")" : "";
+    parent.tell("FAILED " + failure + where);
+    std::cerr << "error: " << d.source_path << where << ": " << failure
+              << " (logs in the run folder were discarded)\n";
+    return 1;
+  }
   for (auto& c : cs) c->send("START " + std::to_string(epoch));
   if (log)
     log->info("{}: {} components running for {} s from epoch {}", d.name, cs.size(), d.duration_s,
@@ -171,16 +223,26 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   std::vector<std::string> deaths;
   const std::int64_t deadline = epoch + static_cast<std::int64_t>((d.duration_s + 15.0) * 1e9);
   std::size_t done = 0;
+  bool stopping = false;
+  const auto stop_components = [&]() {
+    if (stopping) return;
+    stopping = true;
+    for (auto& x : cs) x->signal(SIGTERM);  // each finishes its tick and writes its files
+  };
   while (done < cs.size()) {
-    for (auto& [c, line] : poll_lines(cs, 5)) {
+    from_parent.clear();
+    for (auto& [c, line] : poll_lines(cs, 5, parent.input(), &from_parent)) {
       if (line == "DONE") ++done;
       if (line.rfind("DIVERGED", 0) == 0 && !diverged) {
         diverged = true;
         diverged_at = std::atof(line.c_str() + 9);
         if (log) log->warn("{} diverged at {:.3f} s: stopping the run", d.name, diverged_at);
-        for (auto& x : cs) x->signal(SIGTERM);  // each finishes its tick and writes its files
+        parent.tell(line);
+        stop_components();
       }
     }
+    tail.pump(stderr);
+    if (parent.stopping(from_parent)) stop_components();
     bool all_exited = true;
     for (auto& c : cs) {
       if (c->exited()) continue;
@@ -189,10 +251,10 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
         continue;
       }
       if (!c->clean_exit()) {
-        const double t = static_cast<double>(now_ns() - epoch) * 1e-9;
+        const double t = static_cast<double>(monotonic_now_ns() - epoch) * 1e-9;
         const std::string what = c->name() + " (pid " + std::to_string(c->pid()) +
                                  ") died at t = " + std::to_string(t) + " s: " + c->how_it_ended();
-        if (o.restart && !g_interrupted.load() && !diverged) {
+        if (o.restart && !g_interrupted.load() && !diverged && !stopping) {
           if (log) log->warn("{}; restarting it", what);
           c->start();
           c->send("START " + std::to_string(epoch));
@@ -200,22 +262,30 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
         } else {
           deaths.push_back(what);
           if (log) log->error("{}", what);
+          parent.tell("FAILED " + what);
           // Give the others a moment to react (that is what safe mode is for), then stop.
           poll_lines(cs, 200);
-          for (auto& x : cs) x->signal(SIGTERM);
+          stop_components();
         }
       }
     }
-    if (all_exited) break;
-    if (g_interrupted.load()) {
-      for (auto& x : cs) x->signal(SIGTERM);
+    check_servers();
+    if (!failure.empty()) {
+      deaths.push_back(failure);
+      parent.tell("FAILED " + failure);
+      failure.clear();
+      stop_components();
     }
-    if (now_ns() > deadline) {
+    if (all_exited) break;
+    if (g_interrupted.load()) stop_components();
+    if (monotonic_now_ns() > deadline) {
       deaths.push_back("the run did not finish within its duration + 15 s");
       break;
     }
   }
   stop_all(cs, 3.0);
+  stop_all(servers, 2.0);
+  tail.pump(stderr);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   // A process killed with -9 could not unmap its segments: remove what nobody uses.
@@ -230,6 +300,27 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
     // this run has been reaped and the domain is the run's own: its ports are ours to remove.
     remove_domain_ports(d.dds.domain);
   }
+  for (auto& c : cs) write_process_file(*c, dir, host ? host->name : "localhost");
+
+  if (host) {
+    // This host's part: its components' files, logs and counters; deploy merges the parts.
+    const InterfaceCounters after = read_counters(host->interface);
+    std::ofstream h(folder.file("host.json"));
+    h << "{\n  \"host\": \"" << host->name << "\",\n  \"address\": \"" << host->address
+      << "\",\n  \"interface\": \""
+      << host->interface << "\",\n  \"components\": " << json_list(names)
+      << ",\n  \"interface_rx_bytes\": " << after.rx_bytes - before.rx_bytes
+      << ",\n  \"interface_tx_bytes\": " << after.tx_bytes - before.tx_bytes
+      << ",\n  \"interface_rx_packets\": " << after.rx_packets - before.rx_packets
+      << ",\n  \"interface_tx_packets\": " << after.tx_packets - before.tx_packets
+      << ",\n  \"diverged\": " << (diverged ? "true" : "false")
+      << ",\n  \"diverged_at_s\": " << diverged_at << ",\n  \"wall_time_s\": " << wall
+      << ",\n  \"failures\": " << json_list(deaths) << "\n}\n";
+    h.close();
+    folder.commit();
+    parent.tell("DONE " + folder.final_path());
+    return deaths.empty() ? 0 : 1;
+  }
 
   runtime::SimResult r;
   try {
@@ -239,27 +330,15 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   }
   r.diverged = diverged;
   if (diverged) r.diverged_at_s = diverged_at;
+  std::vector<std::pair<std::string, std::string>> placement;
+  for (const auto& n : names) placement.emplace_back(n, "localhost");
+  const std::vector<Hop> hops = read_hops(dir);
   std::ostringstream extra;
   extra << ",\n  \"epoch_ns\": " << epoch
-        << ",\n  \"failed\": " << (deaths.empty() ? "false" : "true") << ",\n  \"failures\": [";
-  for (std::size_t i = 0; i < deaths.size(); ++i)
-    extra << (i ? ", " : "") << "\"" << deaths[i] << "\"";
-  extra << "],\n  \"components\": {";
-  for (std::size_t i = 0; i < cs.size(); ++i) {
-    const ChildProcess& c = *cs[i];
-    const std::string js = read_file(dir + "/" + c.name() + ".json");
-    extra << (i ? "," : "") << "\n    \"" << c.name() << "\": {\"pid\": " << c.pid()
-          << ", \"exit\": \"" << c.how_it_ended() << "\", \"restarts\": " << c.restarts
-          << ", \"deadline_misses\": " << member(js, "deadline_misses")
-          << ", \"loop_missed_periods\": " << member(js, "loop_missed_periods")
-          << ", \"ticks\": " << member(js, "ticks")
-          << ", \"samples_in\": " << member(js, "samples_in")
-          << ", \"samples_out\": " << member(js, "samples_out")
-          << ", \"max_input_age_ms\": " << member(js, "max_input_age_ms")
-          << ", \"safe_episodes\": " << member(js, "safe_episodes") << ", \"cpu_s\": " << c.cpu_s()
-          << ", \"rss_mb\": " << c.rss_mb() << "}";
-  }
-  extra << "\n  }";
+        << ",\n  \"failed\": " << (deaths.empty() ? "false" : "true")
+        << ",\n  \"failures\": " << json_list(deaths)
+        << ",\n  \"components\": " << components_json(dir, names) << ",\n  \"one_way\": "
+        << one_way_json(hops, estimate_offsets(hops, placement), placement, "localhost");
   const std::string summary = runtime::summary_json(d, r, wall, "run", extra.str());
   {
     std::ofstream s(folder.file("summary.json"));

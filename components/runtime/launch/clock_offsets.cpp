@@ -1,0 +1,130 @@
+#include "runtime/launch/clock_offsets.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "runtime/launch/component_stats.h"
+
+namespace tether::launch {
+namespace {
+
+// Reader component, its topic role, and the component that wrote it.
+struct HopSpec {
+  const char* reader;
+  const char* role;
+  const char* writer;
+};
+constexpr HopSpec kHops[] = {
+    {"relay", "command", "controller"},
+    {"relay", "master_state", "master"},
+    {"relay", "slave_state", "slave"},
+    {"controller", "master_state_delayed", "relay"},
+    {"controller", "slave_state_delayed", "relay"},
+    {"controller", "master_state", "master"},
+    {"controller", "slave_state", "slave"},
+    {"slave", "command_to_slave", "relay"},
+    {"master", "command_to_master", "relay"},
+};
+
+std::string host_of(const std::vector<std::pair<std::string, std::string>>& m,
+                    const std::string& c) {
+  for (const auto& p : m) {
+    if (p.first == c) return p.second;
+  }
+  return "";
+}
+
+const Hop* find(const std::vector<Hop>& hops, const std::string& from, const std::string& to) {
+  const Hop* best = nullptr;
+  for (const Hop& h : hops) {
+    if (h.from == from && h.to == to && (!best || h.min_s < best->min_s)) best = &h;
+  }
+  return best;
+}
+
+double offset_between(const std::vector<HostOffset>& offs, const std::string& a,
+                      const std::string& reference, bool& known) {
+  known = true;
+  if (a == reference) return 0.0;
+  for (const auto& o : offs) {
+    if (o.host == a) return o.offset_s;
+  }
+  known = false;
+  return 0.0;
+}
+
+}  // namespace
+
+std::vector<Hop> read_hops(const std::string& dir) {
+  std::vector<Hop> out;
+  for (const HopSpec& s : kHops) {
+    const std::string js = read_text(dir + "/" + s.reader + ".json");
+    Hop h{s.writer, s.reader, s.role};
+    if (transit_of(js, s.role, h.min_s, h.mean_s, h.n)) out.push_back(h);
+  }
+  return out;
+}
+
+std::vector<HostOffset> estimate_offsets(
+    const std::vector<Hop>& hops, const std::vector<std::pair<std::string, std::string>>& hosts) {
+  std::vector<HostOffset> out;
+  const std::string reference = host_of(hosts, "relay");
+  for (const Hop& h : hops) {
+    // Pairs between a component and the relay: relay -> X and X -> relay.
+    if (h.from != "relay") continue;
+    const Hop* back = find(hops, h.to, "relay");
+    if (!back) continue;
+    const std::string host = host_of(hosts, h.to);
+    if (host.empty() || host == reference) continue;  // the reference's offset is 0
+    HostOffset o{host, (h.min_s - back->min_s) / 2, (h.min_s + back->min_s) / 2, "relay<->" + h.to};
+    bool replaced = false;
+    for (auto& x : out) {
+      if (x.host != host) continue;
+      if (o.uncertainty_s < x.uncertainty_s) x = o;
+      replaced = true;
+    }
+    if (!replaced) out.push_back(o);
+  }
+  return out;
+}
+
+std::string one_way_json(const std::vector<Hop>& hops, const std::vector<HostOffset>& offsets,
+                         const std::vector<std::pair<std::string, std::string>>& hosts,
+                         const std::string& reference) {
+  std::ostringstream o;
+  o.precision(6);
+  o << "{\n    \"note\": \"one-way figures: each hop is the receiver's clock minus the sender's, "
+       "so across hosts it includes their clock offset, estimated from opposite hops and given "
+       "beside it; the controller uses only the round trip on its own clock\",\n"
+    << "    \"reference_host\": \"" << reference << "\",\n    \"clock_offsets\": {";
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    const auto& x = offsets[i];
+    o << (i ? ", " : "") << "\"" << x.host << "\": {\"offset_ms\": " << x.offset_s * 1e3
+      << ", \"uncertainty_ms\": " << x.uncertainty_s * 1e3 << ", \"via\": \"" << x.via << "\"}";
+  }
+  o << "},\n    \"hops\": [";
+  for (std::size_t i = 0; i < hops.size(); ++i) {
+    const Hop& h = hops[i];
+    const std::string hf = host_of(hosts, h.from), ht = host_of(hosts, h.to);
+    bool kf = false, kt = false;
+    const double theta =
+        offset_between(offsets, ht, reference, kt) - offset_between(offsets, hf, reference, kf);
+    const bool same = hf == ht;
+    o << (i ? "," : "") << "\n      {\"from\": \"" << h.from << "\", \"to\": \"" << h.to
+      << "\", \"topic\": \"" << h.topic << "\", \"hosts\": \"" << hf << "->" << ht
+      << "\", \"one_way\": true, \"n\": " << h.n << ", \"min_ms\": " << h.min_s * 1e3
+      << ", \"mean_ms\": " << h.mean_s * 1e3 << ", \"clock_offset_ms\": ";
+    if (same) {
+      o << "0, \"corrected_mean_ms\": " << h.mean_s * 1e3;
+    } else if (kf && kt) {
+      o << theta * 1e3 << ", \"corrected_mean_ms\": " << (h.mean_s - theta) * 1e3;
+    } else {
+      o << "null, \"corrected_mean_ms\": null";
+    }
+    o << "}";
+  }
+  o << "\n    ]\n  }";
+  return o.str();
+}
+
+}  // namespace tether::launch

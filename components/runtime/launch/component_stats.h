@@ -1,0 +1,26 @@
+// The per-component part of a run's summary, read back from the files each component and
+// its launcher wrote into the run folder (so `run`, `launch` and `deploy` share one reader).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/launch/child_process.h"
+
+namespace tether::launch {
+
+std::string read_text(const std::string& path);
+// The scalar member `key` of a flat JSON object as written by the components, or "null".
+std::string json_member(const std::string& json, const std::string& key);
+// A reader's transit stats (component_app.h) from a stats file; false when absent.
+bool transit_of(const std::string& json, const std::string& role, double& min_s, double& mean_s,
+                double& n);
+
+// <dir>/<name>.process.json: what the launcher knows of the process (pid, exit, restarts,
+// CPU, peak RSS, host).
+void write_process_file(const ChildProcess& c, const std::string& dir, const std::string& host);
+
+// The "components" object of a summary, from <dir>/<name>.json and <name>.process.json.
+std::string components_json(const std::string& dir, const std::vector<std::string>& names);
+
+}  // namespace tether::launch

@@ -1,0 +1,103 @@
+#include "runtime/launch/process_set.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace tether::launch {
+
+std::int64_t monotonic_now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+LineInput::LineInput(int fd) : fd_(fd) {
+  fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
+}
+
+void LineInput::read_lines(std::vector<std::string>& lines) {
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = read(fd_, buf, sizeof buf);
+    if (n == 0) eof_ = true;
+    if (n <= 0) break;
+    partial_.append(buf, static_cast<std::size_t>(n));
+  }
+  std::size_t at;
+  while ((at = partial_.find('\n')) != std::string::npos) {
+    lines.push_back(partial_.substr(0, at));
+    partial_.erase(0, at + 1);
+  }
+}
+
+std::vector<std::pair<ChildProcess*, std::string>> poll_lines(
+    Children& cs, int ms, LineInput* extra, std::vector<std::string>* extra_lines) {
+  std::vector<pollfd> fds;
+  for (auto& c : cs) {
+    if (c->running()) fds.push_back({c->stdout_fd(), POLLIN, 0});
+  }
+  if (extra && !extra->eof()) fds.push_back({extra->fd(), POLLIN, 0});
+  if (!fds.empty()) {
+    poll(fds.data(), fds.size(), ms);
+  } else {
+    poll(nullptr, 0, ms);
+  }
+  std::vector<std::pair<ChildProcess*, std::string>> out;
+  for (auto& c : cs) {
+    std::vector<std::string> lines;
+    c->read_lines(lines);
+    for (auto& l : lines) out.emplace_back(c.get(), l);
+  }
+  if (extra && extra_lines) extra->read_lines(*extra_lines);
+  return out;
+}
+
+void stop_all(Children& cs, double grace_s) {
+  for (auto& c : cs) c->signal(SIGTERM);
+  const std::int64_t until = monotonic_now_ns() + static_cast<std::int64_t>(grace_s * 1e9);
+  for (;;) {
+    bool all = true;
+    for (auto& c : cs) all = c->reap() && all;
+    if (all) return;
+    if (monotonic_now_ns() > until) break;
+    poll_lines(cs, 20);
+  }
+  for (auto& c : cs) {
+    if (c->running()) {
+      c->signal(SIGKILL);
+      while (!c->reap()) poll(nullptr, 0, 5);
+    }
+  }
+}
+
+void LogTail::follow(const std::string& path, std::string prefix) {
+  files_.push_back({path, std::move(prefix), "", 0});
+}
+
+void LogTail::pump(std::FILE* to) {
+  for (File& f : files_) {
+    std::FILE* in = std::fopen(f.path.c_str(), "r");
+    if (!in) continue;
+    std::fseek(in, f.offset, SEEK_SET);
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, in)) > 0) {
+      f.partial.append(buf, n);
+      f.offset += static_cast<long>(n);
+    }
+    std::fclose(in);
+    std::size_t at;
+    while ((at = f.partial.find('\n')) != std::string::npos) {
+      std::fprintf(to, "%s%s\n", f.prefix.c_str(), f.partial.substr(0, at).c_str());
+      f.partial.erase(0, at + 1);
+    }
+  }
+  std::fflush(to);
+}
+
+}  // namespace tether::launch
