@@ -13,6 +13,27 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
+// The last lines of a log, for an error that says why a host failed.
+std::string tail_of(const std::string& path, std::size_t lines) {
+  const std::string text = read_text(path);
+  std::size_t at = text.size();
+  for (std::size_t n = 0; n <= lines && at > 0; ++n) {
+    const auto p = text.rfind('\n', at - 1);
+    if (p == std::string::npos) {
+      at = 0;
+      break;
+    }
+    at = p;
+    if (n == lines) ++at;
+  }
+  std::string t = text.substr(at);
+  while (!t.empty() && (t.back() == '\n' || t.front() == '\n')) {
+    if (t.back() == '\n') t.pop_back();
+    if (!t.empty() && t.front() == '\n') t.erase(0, 1);
+  }
+  return t;
+}
+
 std::string json_member(const std::string& json, const std::string& key) {
   const auto at = json.find("\"" + key + "\": ");
   if (at == std::string::npos) return "null";

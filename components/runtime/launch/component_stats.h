@@ -10,6 +10,8 @@
 namespace tether::launch {
 
 std::string read_text(const std::string& path);
+// The last `lines` lines of a file (a log), for an error that says why something failed.
+std::string tail_of(const std::string& path, std::size_t lines);
 // The scalar member `key` of a flat JSON object as written by the components, or "null".
 std::string json_member(const std::string& json, const std::string& key);
 // A reader's transit stats (component_app.h) from a stats file; false when absent.

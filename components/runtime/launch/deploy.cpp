@@ -71,27 +71,6 @@ int run_to_file(const std::vector<std::string>& argv, const std::string& out_pat
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// The last lines of a log, for an error that says why a host failed.
-std::string tail_of(const std::string& path, std::size_t lines) {
-  const std::string text = read_text(path);
-  std::size_t at = text.size();
-  for (std::size_t n = 0; n <= lines && at > 0; ++n) {
-    const auto p = text.rfind('\n', at - 1);
-    if (p == std::string::npos) {
-      at = 0;
-      break;
-    }
-    at = p;
-    if (n == lines) ++at;
-  }
-  std::string t = text.substr(at);
-  while (!t.empty() && (t.back() == '\n' || t.front() == '\n')) {
-    if (t.back() == '\n') t.pop_back();
-    if (!t.empty() && t.front() == '\n') t.erase(0, 1);
-  }
-  return t;
-}
-
 struct HostRun {
   const runtime::Host* host = nullptr;
   ChildProcess* process = nullptr;
@@ -163,13 +142,23 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
   };
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<std::string> failures;
-  for (auto& h : hosts) {
-    try {
-      h.process->start();
-    } catch (const std::exception& e) {
-      failures.push_back("host " + h.host->name + ": " + e.what());
+  // With a discovery server, its host goes first and the others once it listens: clients
+  // that start before their server never find each other (Fast DDS 2.9).
+  const std::string first = d.topology.discovery.mode == runtime::DiscoveryMode::kServer
+                                ? d.topology.discovery.server_host
+                                : std::string();
+  const auto start = [&](bool server_host) {
+    for (auto& h : hosts) {
+      if ((h.host->name == first) != server_host) continue;
+      try {
+        h.process->start();
+      } catch (const std::exception& e) {
+        failures.push_back("host " + h.host->name + ": " + e.what());
+      }
     }
-  }
+  };
+  start(!first.empty());
+  bool others_started = first.empty();
   if (log) {
     log->info("{}: starting {} hosts ({} discovery)", d.name, hosts.size(),
               runtime::mode_name(d.topology.discovery.mode));
@@ -187,12 +176,16 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
           h.ready = true;
           ++ready;
         }
+        if (line == "SERVER_UP" && !others_started) {
+          start(false);
+          others_started = true;
+        }
         if (line.rfind("FAILED ", 0) == 0)
           failures.push_back("host " + h.host->name + ": " + line.substr(7));
       }
       tail.pump(stderr);
       for (auto& h : hosts) {
-        if (!h.process->reap() || !failures.empty()) continue;
+        if (h.process->pid() <= 0 || !h.process->reap() || !failures.empty()) continue;
         tail.pump(stderr);
         failures.push_back("host " + h.host->name + ": its runner '" + h.host->runner_text +
                            "' ended (" + h.process->how_it_ended() +

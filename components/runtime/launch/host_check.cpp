@@ -5,8 +5,10 @@
 #include <net/if.h>
 #include <netinet/in.h>
 
+#include <cstdio>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace tether::launch {
 namespace {
@@ -51,6 +53,21 @@ std::string check_host_interface(const runtime::Deployment& d, const runtime::Ho
            (addresses.empty() ? "it has none" : "it has " + addresses) + ")";
   }
   return "";
+}
+
+bool udp_port_bound(int port) {
+  std::ifstream in("/proc/net/udp");
+  std::string line;
+  char want[8];
+  std::snprintf(want, sizeof want, ":%04X", static_cast<unsigned>(port));
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string slot, local;
+    f >> slot >> local;
+    if (local.size() >= 5 && local.compare(local.size() - 5, 5, want) == 0) return true;
+  }
+  return false;
 }
 
 InterfaceCounters read_counters(const std::string& interface) {

@@ -19,4 +19,8 @@ struct InterfaceCounters {
 };
 InterfaceCounters read_counters(const std::string& interface);
 
+// Whether a UDP socket of this network namespace is bound to `port` (from /proc/net/udp):
+// how the launcher knows the discovery server is listening before any client starts.
+bool udp_port_bound(int port);
+
 }  // namespace tether::launch

@@ -81,6 +81,25 @@ class Parent {
   std::unique_ptr<LineInput> in_;
 };
 
+// The discovery server's profile: qos/discovery-server.xml with the host's address and the
+// port filled in. Throws when the template is missing.
+std::string write_server_profile(const runtime::Deployment& d, const runtime::Host& h,
+                                 const std::string& path) {
+  const std::string from =
+      (fs::path(d.dds.qos_file).parent_path() / "discovery-server.xml").string();
+  std::string text = read_text(from);
+  if (text.empty()) throw std::runtime_error(from + ": discovery server template not found");
+  for (const auto& [key, value] :
+       {std::make_pair(std::string("@ADDRESS@"), h.address),
+        std::make_pair(std::string("@PORT@"), std::to_string(d.topology.discovery.server_port))}) {
+    for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at)) {
+      text.replace(at, key.size(), value);
+    }
+  }
+  std::ofstream(path) << text;
+  return path;
+}
+
 std::string json_list(const std::vector<std::string>& xs) {
   std::string s = "[";
   for (std::size_t i = 0; i < xs.size(); ++i) s += (i ? ", \"" : "\"") + xs[i] + "\"";
@@ -133,9 +152,13 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
     const std::string log_path = folder.file("logs/discovery-server.log");
     servers.push_back(std::make_unique<ChildProcess>(
         "discovery-server",
-        std::vector<std::string>{"fastdds", "discovery", "-i", "0", "-l", host->address, "-p",
-                                 std::to_string(disc.server_port)},
+        // The tool itself, not the `fastdds discovery` Python wrapper: a signal to the wrapper
+        // would orphan the server, which then holds the port.
+        std::vector<std::string>{
+            "fast-discovery-server", "-x",
+            write_server_profile(d, *host, folder.file("discovery-server.xml"))},
         log_path));
+    servers.back()->set_own_group();
     tail.follow(log_path, "[discovery-server] ");
   }
   const InterfaceCounters before = host ? read_counters(host->interface) : InterfaceCounters{};
@@ -143,7 +166,31 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   std::string failure;
   try {
     for (auto& s : servers) s->start();
-    for (auto& c : cs) c->start();
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  // Clients that start before their server never find each other (Fast DDS 2.9): wait until
+  // it listens, then say so; deploy starts the other hosts only then.
+  if (!servers.empty() && failure.empty()) {
+    const std::int64_t until =
+        monotonic_now_ns() + static_cast<std::int64_t>(d.dds.discovery_timeout_s * 1e9);
+    while (!udp_port_bound(disc.server_port) && failure.empty()) {
+      poll(nullptr, 0, 20);
+      tail.pump(stderr);
+      if (servers[0]->reap()) {
+        failure = "the discovery server exited (" + servers[0]->how_it_ended() +
+                  "): " + tail_of(folder.file("logs/discovery-server.log"), 3);
+      } else if (monotonic_now_ns() > until) {
+        failure = "the discovery server did not listen on port " +
+                  std::to_string(disc.server_port) + " within dds.discovery_timeout_s";
+      }
+    }
+    if (failure.empty()) parent.tell("SERVER_UP");
+  }
+  try {
+    if (failure.empty()) {
+      for (auto& c : cs) c->start();
+    }
   } catch (const std::exception& e) {
     failure = e.what();
   }
@@ -151,7 +198,10 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   // Every process of ours dead or alive, as a failure message.
   const auto check_servers = [&]() {
     for (auto& s : servers) {
-      if (s->reap()) failure = "the discovery server exited (" + s->how_it_ended() + ")";
+      if (s->reap()) {
+        failure = "the discovery server exited (" + s->how_it_ended() +
+                  "): " + tail_of(folder.file("logs/discovery-server.log"), 3);
+      }
     }
   };
   // Discovery, bounded. Under deploy, READY comes only once every host's peers are matched.
