@@ -13,6 +13,7 @@ add_executable(tether-unit-tests
   unit/test_expression.cpp
   unit/test_delay_profile.cpp
   unit/test_rtt_trace_file.cpp
+  unit/test_topology.cpp
 )
 target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime GTest::gtest_main)
 target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -65,8 +66,8 @@ foreach(suite DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun)
   set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 endforeach()
 
-# The QoS file, without creating a participant.
-add_executable(tether-qos-tests unit/test_qos_profiles.cpp)
-target_link_libraries(tether-qos-tests PRIVATE tether_dds GTest::gtest_main)
+# The QoS file, without creating a participant; the launcher's pure parts.
+add_executable(tether-qos-tests unit/test_qos_profiles.cpp unit/test_clock_offsets.cpp)
+target_link_libraries(tether-qos-tests PRIVATE tether_dds tether_launch GTest::gtest_main)
 target_compile_definitions(tether-qos-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-qos-tests DISCOVERY_TIMEOUT 60)

@@ -104,7 +104,7 @@ Topology parse_topology(const MapReader& top, YAML::Node root) {
     if (!sec.IsMap() || !sec["host"].IsDefined()) continue;
     const YAML::Node h = sec["host"];
     if (!h.IsScalar()) src.fail(h, std::string(c) + ".host", "must be a host name");
-    placed.push_back({c, h.Scalar(), YAML::Clone(h)});
+    placed.push_back({c, h.Scalar(), h});  // the node outlives its removal, mark and all
     sec.remove("host");
   }
 
