@@ -43,7 +43,7 @@ target_compile_definitions(tether-allocation-tests PRIVATE TETHER_SOURCE_DIR="${
 gtest_discover_tests(tether-allocation-tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user runs it.
-add_executable(tether-cli-tests cli/test_sim_cli.cpp cli/test_run_cli.cpp)
+add_executable(tether-cli-tests cli/test_sim_cli.cpp cli/test_run_cli.cpp cli/test_deploy_cli.cpp)
 target_link_libraries(tether-cli-tests PRIVATE GTest::gtest_main)
 target_include_directories(tether-cli-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(tether-cli-tests tether)
@@ -64,6 +64,18 @@ foreach(suite DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun)
   string(REPLACE "/" "." name "integration.${suite}")
   add_test(NAME ${name} COMMAND tether-integration-tests --gtest_filter=${suite}.*)
   set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+endforeach()
+
+# `tether deploy` across network namespaces of this machine (root; skipped otherwise).
+add_executable(tether-deploy-tests integration/test_deploy.cpp)
+target_link_libraries(tether-deploy-tests PRIVATE GTest::gtest_main)
+target_include_directories(tether-deploy-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(tether-deploy-tests tether)
+target_compile_definitions(tether-deploy-tests PRIVATE
+  TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TETHER_BIN="$<TARGET_FILE:tether>")
+foreach(suite Deploy DeployRefused)
+  add_test(NAME integration.${suite} COMMAND tether-deploy-tests --gtest_filter=${suite}.*)
+  set_tests_properties(integration.${suite} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 endforeach()
 
 # The QoS file, without creating a participant; the launcher's pure parts.

@@ -11,6 +11,7 @@
 #include "runtime/lockstep_executor.h"
 #include "support/paper.h"
 #include "support/process.h"
+#include "support/summary.h"
 
 namespace tether {
 namespace {
@@ -35,18 +36,7 @@ fs::path temp_dir(const std::string& name) {
   return p;
 }
 
-// The number after "key": in the first object that follows `within` (or the whole text).
-double json_number(const std::string& text, const std::string& key,
-                   const std::string& within = "") {
-  std::size_t from = 0;
-  if (!within.empty()) {
-    from = text.find("\"" + within + "\": {");
-    if (from == std::string::npos) return std::nan("");
-  }
-  const auto at = text.find("\"" + key + "\": ", from);
-  if (at == std::string::npos) return std::nan("");
-  return std::strtod(text.c_str() + at + key.size() + 4, nullptr);
-}
+using test::json_number;
 
 std::set<std::string> shm_files() {
   std::set<std::string> s;

@@ -76,6 +76,7 @@ struct HostRun {
   ChildProcess* process = nullptr;
   std::string log_path;
   std::string remote_out;
+  bool up = false;  // said UP: its runner worked and it loaded the deployment
   bool ready = false;
   bool done = false;
 };
@@ -168,10 +169,13 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
   const double ready_bound_s = d.dds.discovery_timeout_s + 15.0;
   {
     const std::int64_t until = monotonic_now_ns() + static_cast<std::int64_t>(ready_bound_s * 1e9);
+    const std::int64_t up_until =
+        monotonic_now_ns() + static_cast<std::int64_t>(d.dds.discovery_timeout_s * 1e9);
     std::size_t ready = 0;
     while (ready < hosts.size() && failures.empty()) {
       for (auto& [p, line] : poll_lines(procs, 50)) {
         HostRun& h = find(p);
+        if (line == "UP") h.up = true;
         if (line == "READY" && !h.ready) {
           h.ready = true;
           ++ready;
@@ -192,6 +196,19 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
                            ") before the host was ready: " + tail_of(h.log_path, 3));
       }
       if (g_interrupted.load()) failures.push_back("interrupted");
+      // A host that never answered is the cause when the others then fail their discovery.
+      if (!failures.empty() || monotonic_now_ns() > up_until) {
+        for (auto& h : hosts) {
+          if (h.up || h.process->pid() <= 0 || h.process->exited()) continue;
+          failures.insert(failures.begin(),
+                          "host " + h.host->name +
+                              " never came up: no answer through its runner '" +
+                              h.host->runner_text + "' within " +
+                              std::to_string(static_cast<int>(d.dds.discovery_timeout_s)) +
+                              " s (dds.discovery_timeout_s)");
+          h.up = true;  // reported once
+        }
+      }
       if (failures.empty() && monotonic_now_ns() > until) {
         std::string missing;
         for (auto& h : hosts) {

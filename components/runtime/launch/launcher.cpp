@@ -116,6 +116,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   sigaction(SIGTERM, &sa, nullptr);
   signal(SIGPIPE, SIG_IGN);
   Parent parent(!o.host.empty());
+  parent.tell("UP");  // the runner worked and the deployment is valid here
   const runtime::Host* host = parent.present() ? d.topology.find(o.host) : nullptr;
   std::vector<std::string> names;
   for (const char* c : kComponents) {

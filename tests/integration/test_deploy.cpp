@@ -1,0 +1,283 @@
+// `tether deploy` across hosts that are network namespaces of this machine (the testbed of
+// tools/netns-testbed.sh, with a prefix of its own), through the runner `ip netns exec`.
+// Traffic between hosts crosses veth pairs and a bridge; the profiles are UDP only, since
+// /dev/shm is shared between namespaces. Every test tears its namespaces down, also when it
+// fails; where namespaces cannot be made (not root), the tests skip and say why.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "support/process.h"
+#include "support/summary.h"
+
+namespace tether {
+namespace {
+namespace fs = std::filesystem;
+using test::json_number;
+using test::json_string;
+
+const std::string kPrefix = "ttdeploy";
+
+std::string source(const std::string& rel) {
+  return std::string(TETHER_SOURCE_DIR) + "/" + rel;
+}
+
+int sh(const std::string& cmd) {
+  return std::system((cmd + " >/dev/null 2>&1").c_str());
+}
+
+std::string capture(const std::string& cmd) {
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[512];
+    while (fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+// Why namespaces cannot be made here, or "" when they can.
+std::string netns_unavailable() {
+  if (sh("command -v ip") != 0) return "iproute2's `ip` is not installed";
+  if (geteuid() != 0) return "creating network namespaces needs root";
+  if (sh("ip netns add " + kPrefix + "-probe") != 0) return "`ip netns add` failed here";
+  sh("ip netns del " + kPrefix + "-probe");
+  return "";
+}
+
+// N hosts; removed in the destructor whatever happened.
+class Testbed {
+ public:
+  Testbed(int hosts, bool block_multicast) : n_(hosts) {
+    ok_ = sh("TETHER_NETNS_PREFIX=" + kPrefix + " " + source("tools/netns-testbed.sh") + " up " +
+             std::to_string(n_) + (block_multicast ? " --block-multicast" : "")) == 0;
+  }
+  ~Testbed() {
+    sh("TETHER_NETNS_PREFIX=" + kPrefix + " " + source("tools/netns-testbed.sh") + " down " +
+       std::to_string(n_));
+  }
+  bool ok() const { return ok_; }
+  static std::string ns(int i) { return kPrefix + "-h" + std::to_string(i); }
+  // Processes still running in any of its namespaces.
+  std::string leftovers() const {
+    std::string all;
+    for (int i = 1; i <= n_; ++i) all += capture("ip netns pids " + ns(i));
+    return all;
+  }
+  // The kernel's name of a host's network namespace, as a process inside it sees it.
+  static std::string netns_id(int i) {
+    struct stat st {};
+    if (stat(("/run/netns/" + ns(i)).c_str(), &st) != 0) return "?";
+    return "net:[" + std::to_string(st.st_ino) + "]";
+  }
+  static std::uint64_t bridge_bytes(int port) {
+    return std::stoull("0" + capture("ip netns exec " + kPrefix + "-br cat /sys/class/net/p" +
+                                     std::to_string(port) + "/statistics/rx_bytes"));
+  }
+
+ private:
+  int n_;
+  bool ok_ = false;
+};
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path p =
+      fs::path(::testing::TempDir()) / ("tether-deploy-" + std::to_string(getpid()) + "-" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::vector<std::string> runners(const std::vector<std::string>& hosts) {
+  std::vector<std::string> sets;
+  for (std::size_t i = 0; i < hosts.size(); ++i) {
+    sets.push_back("--set");
+    sets.push_back("hosts." + hosts[i] + ".runner=ip netns exec " + Testbed::ns(int(i) + 1));
+  }
+  return sets;
+}
+
+struct Deployed {
+  int exit_code = -1;
+  std::string output, summary;
+  fs::path folder;
+};
+
+Deployed deploy(const std::string& file, const std::vector<std::string>& hosts,
+                const std::vector<std::string>& sets, const fs::path& dir, double bound_s) {
+  std::vector<std::string> args = {"deploy", source("deployment/" + file), "--quiet", "--out",
+                                   (dir / "run").string()};
+  for (const auto& s : runners(hosts)) args.push_back(s);
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  test::Tether t(args);
+  Deployed r;
+  r.exit_code = t.wait_exit(bound_s);
+  r.output = t.output();
+  r.folder = dir / "run";
+  r.summary = test::read_text((r.folder / "summary.json").string());
+  // Nothing of it outlives it: no child of the deploying process is left.
+  EXPECT_TRUE(test::children_matching(t.pid(), "").empty()) << r.output;
+  return r;
+}
+
+#define SKIP_WITHOUT_NETNS()                     \
+  do {                                           \
+    const std::string why = netns_unavailable(); \
+    if (!why.empty()) GTEST_SKIP() << why;       \
+  } while (0)
+
+const std::vector<std::string> kTwo = {"ops", "lab"};
+const std::vector<std::string> kThree = {"station", "control", "site"};
+
+TEST(Deploy, TwoHostsMulticastEachComponentInItsNamespaceTrafficOnTheVethAndTracking) {
+  SKIP_WITHOUT_NETNS();
+  Testbed bed(2, false);
+  ASSERT_TRUE(bed.ok());
+  const fs::path dir = temp_dir("two");
+  const std::uint64_t before = Testbed::bridge_bytes(1) + Testbed::bridge_bytes(2);
+  const Deployed r = deploy("two-hosts.yaml", kTwo, {"duration_s=8"}, dir, 90);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::uint64_t crossed = Testbed::bridge_bytes(1) + Testbed::bridge_bytes(2) - before;
+  EXPECT_EQ(bed.leftovers(), "");
+
+  EXPECT_NE(r.summary.find("\"mode\": \"deploy\""), std::string::npos) << r.summary;
+  EXPECT_NE(r.summary.find("\"failed\": false"), std::string::npos) << r.summary;
+  EXPECT_EQ(json_string(r.summary, "discovery"), "multicast");
+  for (const char* c : {"operator", "master", "controller"}) {
+    EXPECT_EQ(json_string(r.summary, "netns", c), Testbed::netns_id(1)) << c;
+    EXPECT_EQ(json_string(r.summary, "address", c), "10.231.0.1") << c;
+    EXPECT_EQ(json_string(r.summary, "host", c), "ops") << c;
+  }
+  for (const char* c : {"relay", "slave", "environment"}) {
+    EXPECT_EQ(json_string(r.summary, "netns", c), Testbed::netns_id(2)) << c;
+    EXPECT_EQ(json_string(r.summary, "host", c), "lab") << c;
+  }
+  EXPECT_NE(Testbed::netns_id(1), Testbed::netns_id(2));
+  // Commands and measurements at 1 kHz each way: megabytes through the bridge, and each
+  // host's own interface counters (from its part of the run folder) agree.
+  EXPECT_GT(crossed, 2'000'000u);
+  EXPECT_GT(json_number(r.summary, "interface_tx_bytes", "ops"), 1e6);
+  EXPECT_GT(json_number(r.summary, "interface_tx_bytes", "lab"), 1e6);
+
+  // Tracks as the same deployment does in the lockstep simulator.
+  test::Tether sim({"sim", source("deployment/two-hosts.yaml"), "--quiet", "--out",
+                    (dir / "sim").string(), "--set", "duration_s=8"});
+  ASSERT_EQ(sim.wait_exit(60), 0) << sim.output();
+  const std::string s = test::read_text((dir / "sim/summary.json").string());
+  const double rms = json_number(r.summary, "rms_xm_minus_xs_m");
+  const double rms_sim = json_number(s, "rms_xm_minus_xs_m");
+  EXPECT_NE(r.summary.find("\"diverged\": false"), std::string::npos);
+  EXPECT_LT(rms, 1.5 * rms_sim + 2e-4) << "deploy " << rms << " m, sim " << rms_sim << " m";
+  EXPECT_LT(json_number(r.summary, "max_xm_minus_xs_m"),
+            json_number(s, "max_xm_minus_xs_m") + 2e-3);
+
+  // One clock on this machine: the offset estimated between the hosts is zero within its
+  // stated uncertainty (plus the 50 us a stamp can be off under load).
+  const double off = json_number(r.summary, "offset_ms", "ops");
+  const double unc = json_number(r.summary, "uncertainty_ms", "ops");
+  EXPECT_LE(std::fabs(off), unc + 0.05) << off << " +/- " << unc;
+  EXPECT_NE(r.summary.find("\"one_way\": true"), std::string::npos);
+  // The folder has one recording and each host's part.
+  EXPECT_TRUE(fs::exists(r.folder / "recording.csv"));
+  EXPECT_TRUE(fs::exists(r.folder / "hosts/ops/host.json"));
+  EXPECT_TRUE(fs::exists(r.folder / "hosts/lab/logs/relay.log"));
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+TEST(Deploy, TwoHostsWithInitialPeers) {
+  SKIP_WITHOUT_NETNS();
+  Testbed bed(2, false);
+  ASSERT_TRUE(bed.ok());
+  const Deployed r = deploy("two-hosts.yaml", kTwo, {"duration_s=3", "discovery.mode=peers"},
+                            temp_dir("peers"), 60);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(json_string(r.summary, "discovery"), "peers");
+  EXPECT_NE(r.summary.find("\"diverged\": false"), std::string::npos);
+  EXPECT_EQ(bed.leftovers(), "");
+  if (!HasFailure()) fs::remove_all(r.folder.parent_path());
+}
+
+TEST(Deploy, ThreeHostsThroughADiscoveryServerWithMulticastBlocked) {
+  SKIP_WITHOUT_NETNS();
+  Testbed bed(3, true);
+  ASSERT_TRUE(bed.ok());
+  // The filter works: multicast discovery finds nobody, and the run stops, bounded.
+  const Deployed m =
+      deploy("three-hosts.yaml", kThree,
+             {"duration_s=3", "discovery={mode: multicast}", "dds.discovery_timeout_s=3"},
+             temp_dir("blocked"), 60);
+  EXPECT_EQ(m.exit_code, 1) << m.output;
+  EXPECT_NE(m.output.find("FAILED discovery"), std::string::npos) << m.output;
+  EXPECT_FALSE(fs::exists(m.folder));
+  EXPECT_EQ(bed.leftovers(), "");
+
+  const Deployed r = deploy("three-hosts.yaml", kThree, {"duration_s=4"}, temp_dir("server"), 60);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(json_string(r.summary, "discovery"), "server");
+  EXPECT_NE(r.summary.find("\"diverged\": false"), std::string::npos);
+  EXPECT_EQ(json_string(r.summary, "netns", "controller"), Testbed::netns_id(2));
+  EXPECT_TRUE(fs::exists(r.folder / "hosts/control/logs/discovery-server.log"));
+  EXPECT_LT(json_number(r.summary, "rms_xm_minus_xs_m"), 2e-3);
+  EXPECT_EQ(bed.leftovers(), "");
+  if (!HasFailure()) {
+    fs::remove_all(r.folder.parent_path());
+    fs::remove_all(m.folder.parent_path());
+  }
+}
+
+class DeployRefused : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SKIP_WITHOUT_NETNS();
+    bed_ = std::make_unique<Testbed>(2, false);
+    ASSERT_TRUE(bed_->ok());
+  }
+  // Refused, bounded, nothing kept and nothing left running in any namespace.
+  void expect_refused(const std::vector<std::string>& sets, const std::string& fragment,
+                      double bound_s) {
+    const Deployed r = deploy("two-hosts.yaml", kTwo, sets, temp_dir("refused"), bound_s);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << "expected '" << fragment << "' in:\n"
+                                                          << r.output;
+    EXPECT_FALSE(fs::exists(r.folder));
+    EXPECT_EQ(bed_->leftovers(), "");
+    // Nor is any host's part of the run folder left where its launch wrote it.
+    EXPECT_EQ(capture("ls /tmp | grep '^tether-run-[0-9]*-\\(ops\\|lab\\)' || true"), "");
+    fs::remove_all(r.folder.parent_path());
+  }
+  std::unique_ptr<Testbed> bed_;
+};
+
+TEST_F(DeployRefused, ARunnerThatFailsNamesTheHostAndTheRunner) {
+  expect_refused({"duration_s=3", "hosts.lab.runner=ip netns exec " + kPrefix + "-nosuch"},
+                 "host lab: its runner 'ip netns exec " + kPrefix + "-nosuch' ended (exit", 30);
+}
+
+TEST_F(DeployRefused, AnInterfaceThatDoesNotExistOnItsHostNamesFileLineAndHost) {
+  expect_refused({"duration_s=3", "hosts.lab.interface=eth9"},
+                 "hosts.lab.interface: 'eth9' does not exist on host 'lab' (its interfaces: eth0, "
+                 "lo)",
+                 30);
+}
+
+TEST_F(DeployRefused, AHostThatNeverComesUpIsNamedWithinTheBound) {
+  const std::int64_t start = test::monotonic_ns();
+  expect_refused(
+      {"duration_s=3", "dds.discovery_timeout_s=2", "hosts.lab.runner=sh -c 'sleep 600' --"},
+      "host lab never came up: no answer through its runner 'sh -c 'sleep 600' --' "
+      "within 2 s",
+      40);
+  EXPECT_LT((test::monotonic_ns() - start) * 1e-9, 25.0);
+}
+
+}  // namespace
+}  // namespace tether
