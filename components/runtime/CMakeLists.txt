@@ -30,6 +30,7 @@ target_link_libraries(tether_dds PUBLIC tether_runtime tether_idl)
 # The launcher of `tether run`: processes, the protocol, merging their tables.
 add_library(tether_launch
   launch/child_process.cpp
+  launch/line_input.cpp
   launch/process_set.cpp
   launch/component_stats.cpp
   launch/clock_offsets.cpp

@@ -22,7 +22,7 @@ ChildProcess::~ChildProcess() {
     waitpid(pid_, nullptr, 0);
   }
   if (in_fd_ >= 0) close(in_fd_);
-  if (out_fd_ >= 0) close(out_fd_);
+  if (out_.fd() >= 0) close(out_.fd());
 }
 
 void ChildProcess::start() {
@@ -31,7 +31,7 @@ void ChildProcess::start() {
     ++restarts;
   }
   if (in_fd_ >= 0) close(in_fd_);
-  if (out_fd_ >= 0) close(out_fd_);
+  if (out_.fd() >= 0) close(out_.fd());
   int in[2], out[2];
   if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0) {
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
@@ -59,11 +59,9 @@ void ChildProcess::start() {
   close(out[1]);
   close(log);
   in_fd_ = in[1];
-  out_fd_ = out[0];
-  fcntl(out_fd_, F_SETFL, O_NONBLOCK);
+  out_.reset(out[0]);
   pid_ = pid;
   exited_ = false;
-  partial_.clear();
 }
 
 bool ChildProcess::send(const std::string& line) {
@@ -73,18 +71,7 @@ bool ChildProcess::send(const std::string& line) {
 }
 
 void ChildProcess::read_lines(std::vector<std::string>& lines) {
-  if (out_fd_ < 0) return;
-  char buf[4096];
-  for (;;) {
-    const ssize_t n = read(out_fd_, buf, sizeof buf);
-    if (n <= 0) break;
-    partial_.append(buf, static_cast<std::size_t>(n));
-  }
-  std::size_t at;
-  while ((at = partial_.find('\n')) != std::string::npos) {
-    lines.push_back(partial_.substr(0, at));
-    partial_.erase(0, at + 1);
-  }
+  out_.read_lines(lines);
 }
 
 void ChildProcess::signal(int sig) const {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/launch/line_input.h"
+
 namespace tether::launch {
 
 class ChildProcess {
@@ -25,7 +27,7 @@ class ChildProcess {
   void close_stdin();                  // EOF on its stdin
   // Reads what is available on its stdout; complete lines are appended to `lines`.
   void read_lines(std::vector<std::string>& lines);
-  int stdout_fd() const { return out_fd_; }
+  int stdout_fd() const { return out_.fd(); }
   void signal(int sig) const;
   // Non-blocking reap. True once it has exited (status and rusage are then valid).
   bool reap();
@@ -46,8 +48,7 @@ class ChildProcess {
   std::string log_path_;
   pid_t pid_ = -1;
   int in_fd_ = -1;
-  int out_fd_ = -1;
-  std::string partial_;
+  LineInput out_;  // its stdout
   bool exited_ = false;
   int status_ = 0;
   rusage usage_{};

@@ -24,18 +24,6 @@
 namespace tether::launch {
 namespace fs = std::filesystem;
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-void on_signal(int) {
-  g_interrupted.store(true);
-}
-
-std::int64_t realtime_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
 // Runs argv with stdout into `out_path` (stderr into `err_path`), waiting at most
 // `timeout_s`; returns its exit status, or -1 when it had to be killed.
 int run_to_file(const std::vector<std::string>& argv, const std::string& out_path,
@@ -85,11 +73,7 @@ struct HostRun {
 
 int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
   auto log = spdlog::get("deploy");
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  signal(SIGPIPE, SIG_IGN);
+  install_stop_signals();
 
   runtime::RunFolder folder(o.out.empty() ? runtime::RunFolder::default_path(d.name) : o.out);
   const std::string dir = folder.file("");
@@ -195,7 +179,7 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
                            "' ended (" + h.process->how_it_ended() +
                            ") before the host was ready: " + tail_of(h.log_path, 3));
       }
-      if (g_interrupted.load()) failures.push_back("interrupted");
+      if (interrupted()) failures.push_back("interrupted");
       // A host that never answered is the cause when the others then fail their discovery.
       if (!failures.empty() || monotonic_now_ns() > up_until) {
         for (auto& h : hosts) {
@@ -231,7 +215,7 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
   }
 
   // One wall-clock epoch, far enough ahead for the line to reach every host.
-  const std::int64_t epoch = realtime_ns() + 500'000'000;
+  const std::int64_t epoch = realtime_now_ns() + 500'000'000;
   for (auto& h : hosts) h.process->send("START " + std::to_string(epoch));
   if (log) log->info("{}: {} hosts running for {} s", d.name, hosts.size(), d.duration_s);
 
@@ -263,8 +247,8 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
       }
     }
     if (all_exited) break;
-    if (!stopped && (diverged || !failures.empty() || g_interrupted.load())) {
-      if (g_interrupted.load()) failures.push_back("interrupted");
+    if (!stopped && (diverged || !failures.empty() || interrupted())) {
+      if (interrupted()) failures.push_back("interrupted");
       if (log) log->warn("stopping every host");
       stop_hosts();
       stopped = true;

@@ -26,22 +26,7 @@
 namespace tether::launch {
 namespace fs = std::filesystem;
 
-const char* const kComponents[6] = {"relay",  "environment", "slave",
-                                    "master", "operator",    "controller"};
-
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-void on_signal(int) {
-  g_interrupted.store(true);
-}
-
-std::int64_t realtime_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
 // Fast DDS's SHM ports of a domain: /dev/shm/fastrtps_port<P> and its mutex, with P in the
 // domain's port range (7400 + 250 domain + [0, 250)).
 void remove_domain_ports(int domain) {
@@ -110,11 +95,7 @@ std::string json_list(const std::vector<std::string>& xs) {
 
 int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   auto log = spdlog::get("run");
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  signal(SIGPIPE, SIG_IGN);
+  install_stop_signals();
   Parent parent(!o.host.empty());
   parent.tell("UP");  // the runner worked and the deployment is valid here
   const runtime::Host* host = parent.present() ? d.topology.find(o.host) : nullptr;
@@ -223,7 +204,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
       }
       check_servers();
       if (parent.stopping(from_parent)) failure = "stopped by deploy";
-      if (g_interrupted.load()) failure = "interrupted";
+      if (interrupted()) failure = "interrupted";
       if (monotonic_now_ns() > until) failure = "discovery did not complete";
     }
   }
@@ -241,7 +222,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
       for (const auto& l : from_parent) {
         if (l.rfind("START ", 0) != 0) continue;
         const std::int64_t wall_epoch = std::atoll(l.c_str() + 6);
-        epoch = monotonic_now_ns() + (wall_epoch - realtime_ns());
+        epoch = monotonic_now_ns() + (wall_epoch - realtime_now_ns());
         started = true;
       }
       tail.pump(stderr);
@@ -250,7 +231,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
       }
       check_servers();
       if (!started && parent.stopping(from_parent)) failure = "stopped by deploy";
-      if (g_interrupted.load()) failure = "interrupted";
+      if (interrupted()) failure = "interrupted";
       if (monotonic_now_ns() > until) failure = "no START from deploy";
     }
   }
@@ -305,7 +286,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
         const double t = static_cast<double>(monotonic_now_ns() - epoch) * 1e-9;
         const std::string what = c->name() + " (pid " + std::to_string(c->pid()) +
                                  ") died at t = " + std::to_string(t) + " s: " + c->how_it_ended();
-        if (o.restart && !g_interrupted.load() && !diverged && !stopping) {
+        if (o.restart && !interrupted() && !diverged && !stopping) {
           if (log) log->warn("{}; restarting it", what);
           c->start();
           c->send("START " + std::to_string(epoch));
@@ -328,7 +309,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
       stop_components();
     }
     if (all_exited) break;
-    if (g_interrupted.load()) stop_components();
+    if (interrupted()) stop_components();
     if (monotonic_now_ns() > deadline) {
       deaths.push_back("the run did not finish within its duration + 15 s");
       break;

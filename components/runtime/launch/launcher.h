@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "runtime/deployment.h"
+#include "runtime/deployment_topology.h"
 
 namespace tether::launch {
 
@@ -29,7 +30,7 @@ struct LaunchOptions {
 };
 
 // The six components, in start order.
-extern const char* const kComponents[6];
+inline const auto& kComponents = runtime::kComponentNames;
 
 // Returns the exit code: 0 for a completed run (diverged or not), 1 when a component died
 // or discovery did not complete.

@@ -6,6 +6,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 
 namespace tether::launch {
@@ -16,23 +17,29 @@ std::int64_t monotonic_now_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-LineInput::LineInput(int fd) : fd_(fd) {
-  fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
+namespace {
+std::atomic<bool> g_interrupted{false};
+void on_signal(int) {
+  g_interrupted.store(true);
+}
+}  // namespace
+
+std::int64_t realtime_now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-void LineInput::read_lines(std::vector<std::string>& lines) {
-  char buf[4096];
-  for (;;) {
-    const ssize_t n = read(fd_, buf, sizeof buf);
-    if (n == 0) eof_ = true;
-    if (n <= 0) break;
-    partial_.append(buf, static_cast<std::size_t>(n));
-  }
-  std::size_t at;
-  while ((at = partial_.find('\n')) != std::string::npos) {
-    lines.push_back(partial_.substr(0, at));
-    partial_.erase(0, at + 1);
-  }
+void install_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+}
+
+bool interrupted() {
+  return g_interrupted.load();
 }
 
 std::vector<std::pair<ChildProcess*, std::string>> poll_lines(

@@ -8,26 +8,19 @@
 #include <vector>
 
 #include "runtime/launch/child_process.h"
+#include "runtime/launch/line_input.h"
 
 namespace tether::launch {
 
 using Children = std::vector<std::unique_ptr<ChildProcess>>;
 
 std::int64_t monotonic_now_ns();
+std::int64_t realtime_now_ns();  // the one clock hosts share (as far as NTP/PTP keeps it)
 
-// Complete lines from a non-blocking file descriptor; eof() once the writer has gone.
-class LineInput {
- public:
-  explicit LineInput(int fd);
-  int fd() const { return fd_; }
-  void read_lines(std::vector<std::string>& lines);
-  bool eof() const { return eof_; }
-
- private:
-  int fd_;
-  std::string partial_;
-  bool eof_ = false;
-};
+// SIGINT and SIGTERM set a flag the launcher's loop polls; SIGPIPE is ignored (a child that
+// died must not kill its launcher when it writes to it).
+void install_stop_signals();
+bool interrupted();
 
 // Polls the children's stdout (and `extra`, if given) for up to `ms`; returns the lines each
 // child printed. Lines of `extra` are appended to `extra_lines`.
