@@ -4,6 +4,7 @@
 // /dev/shm is shared between namespaces. Every test tears its namespaces down, also when it
 // fails; where namespaces cannot be made (not root), the tests skip and say why.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -277,6 +278,34 @@ TEST_F(DeployRefused, AHostThatNeverComesUpIsNamedWithinTheBound) {
       "within 2 s",
       40);
   EXPECT_LT((test::monotonic_ns() - start) * 1e-9, 25.0);
+}
+
+TEST_F(DeployRefused, CtrlCStopsEveryHostAndKeepsWhatRan) {
+  const fs::path dir = temp_dir("interrupted");
+  std::vector<std::string> args = {"deploy",
+                                   source("deployment/two-hosts.yaml"),
+                                   "--quiet",
+                                   "--out",
+                                   (dir / "run").string(),
+                                   "--set",
+                                   "duration_s=60"};
+  for (const auto& s : runners(kTwo)) args.push_back(s);
+  test::Tether t(args);
+  ASSERT_TRUE(t.wait_for("hosts running", 60)) << t.output();
+  const std::int64_t sent = test::monotonic_ns();
+  kill(t.pid(), SIGINT);
+  EXPECT_EQ(t.wait_exit(30), 1) << t.output();
+  EXPECT_LT((test::monotonic_ns() - sent) * 1e-9, 15.0);
+  EXPECT_NE(t.output().find("error: " + source("deployment/two-hosts.yaml") + ": interrupted"),
+            std::string::npos)
+      << t.output();
+  EXPECT_EQ(bed_->leftovers(), "");
+  // What ran until then is gathered and summarised.
+  const std::string summary = test::read_text((dir / "run/summary.json").string());
+  EXPECT_NE(summary.find("\"failed\": true"), std::string::npos) << summary;
+  EXPECT_GT(json_number(summary, "ticks", "controller"), 0);
+  EXPECT_LT(json_number(summary, "ticks", "controller"), 60000);
+  fs::remove_all(dir);
 }
 
 }  // namespace
