@@ -29,3 +29,4 @@ target_link_libraries(tether_dds PUBLIC tether_runtime tether_idl)
 # The launcher of `tether run`: processes, the protocol, merging their tables.
 add_library(tether_launch launch/child_process.cpp launch/launcher.cpp launch/merge.cpp)
 target_link_libraries(tether_launch PUBLIC tether_runtime)
+add_subdirectory(monitor)

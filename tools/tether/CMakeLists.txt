@@ -1,2 +1,3 @@
-add_executable(tether main.cpp sim_command.cpp dds_commands.cpp)
-target_link_libraries(tether PRIVATE tether_runtime tether_dds tether_launch CLI11::CLI11 spdlog::spdlog)
+add_executable(tether main.cpp sim_command.cpp dds_commands.cpp monitor_command.cpp plot_command.cpp)
+target_link_libraries(tether PRIVATE tether_runtime tether_dds tether_launch tether_monitor
+                      CLI11::CLI11 spdlog::spdlog)

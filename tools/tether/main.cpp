@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "dds_commands.h"
+#include "monitor_command.h"
 #include "sim_command.h"
 
 #include <unistd.h>
@@ -14,7 +15,7 @@
 namespace {
 
 int run(int argc, char** argv) {
-  for (const char* name : {"sim", "run"}) spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
+  for (const char* name : {"sim", "run", "monitor", "plot"}) spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
 
   CLI::App app{"Tether: bilateral teleoperation over networks whose delay varies"};
   app.require_subcommand(1);
@@ -59,7 +60,32 @@ int run(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   comp_cmd->add_option("--run-dir", comp.run_dir, "Folder for its table and stats")->required();
 
+  tether::cli::MonitorOptions mon;
+  CLI::App* mon_cmd = app.add_subcommand(
+      "monitor",
+      "Serve the live delay-model dashboard of a running deployment on 127.0.0.1 (its own DDS "
+      "participant), or of a finished run folder with --replay");
+  mon_cmd->add_option("--deployment", mon.deployment,
+                      "The deployment being run (its domain, profiles and topic names)");
+  mon_cmd->add_option("--set", mon.overrides, "Override a deployment key, as for run")
+      ->type_name("KEY=VALUE");
+  mon_cmd->add_option("--replay", mon.replay, "Show a finished run folder instead");
+  mon_cmd->add_option("--port", mon.port, "HTTP port on 127.0.0.1 (0: any free port)")
+      ->default_val(8765);
+  mon_cmd->add_flag("--quiet", mon.quiet, "Print only the address");
+
+  tether::cli::PlotOptions plot;
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot",
+      "Write a run folder's figures as PNG (gnuplot): the paper's Fig. 3 layout (positions, "
+      "forces, errors) and the delay model (imposed vs measured d, dq/dt, margin)");
+  plot_cmd->add_option("RUN_DIR", plot.run_dir, "Run folder")->required();
+  plot_cmd->add_option("--out", plot.out, "Folder for the PNG files (default RUN_DIR/figures)");
+  plot_cmd->add_flag("--quiet", plot.quiet, "Print only the files written");
+
   CLI11_PARSE(app, argc, argv);
+  if (mon_cmd->parsed()) return tether::cli::run_monitor(mon);
+  if (plot_cmd->parsed()) return tether::cli::run_plot(plot);
   if (sim_cmd->parsed()) return tether::cli::run_sim(sim);
   if (run_cmd->parsed()) {
     char self[PATH_MAX] = {};

@@ -1,0 +1,246 @@
+#include "runtime/monitor/monitor_store.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "runtime/monitor/decimator.h"
+
+namespace tether::monitor {
+namespace {
+
+// Rows a frame reads per lock: about 100 µs of work, so a listener waits no longer.
+constexpr std::uint64_t kChunk = 4096;
+
+const char* state_name(std::uint8_t s) {
+  static const char* names[] = {"starting", "ready", "running", "safe", "stopped"};
+  return s < 5 ? names[s] : "unknown";
+}
+
+void append_string(std::string& out, const std::string& s) {
+  out += '"';
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  out += '"';
+}
+
+}  // namespace
+
+const std::array<const char*, 6> kComponents = {"operator", "master",     "slave",
+                                                "environment", "controller", "relay"};
+
+const std::vector<std::string>& stream_columns(Stream s) {
+  static const std::vector<std::string> cols[kStreams] = {
+      {"d", "m", "q", "dq_dt", "dd_dt", "delay_margin", "delay_model_error", "theta1", "theta2",
+       "theta3", "theta4", "theta5", "theta6", "theta7", "mode"},
+      {"x_m", "f_h"},
+      {"x_s", "f_e", "x_t"},
+      {"fh_star"},
+      {"d_imposed", "tau1", "tau2"},
+  };
+  return cols[static_cast<std::size_t>(s)];
+}
+
+const char* stream_name(Stream s) {
+  static const char* names[kStreams] = {"telemetry", "master", "slave", "operator", "imposed"};
+  return names[static_cast<std::size_t>(s)];
+}
+
+std::int64_t monotonic_now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+void append_number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
+  char buf[32];
+  const int n = std::snprintf(buf, sizeof buf, "%.7g", v);
+  out.append(buf, static_cast<std::size_t>(n));
+}
+
+MonitorStore::MonitorStore(const RunMeta& meta, double history_s) : meta_(meta) {
+  // 10 % more than the history, so a frame being read is never overwritten under it.
+  const auto rows = static_cast<std::size_t>(std::ceil(1.1 * history_s / meta.period_s)) + 16;
+  for (std::size_t i = 0; i < kStreams; ++i) {
+    const auto s = static_cast<Stream>(i);
+    // The relay stamps measurement samples at up to its own rate; the rest at the period.
+    streams_.emplace_back(stream_name(s), stream_columns(s), rows);
+  }
+}
+
+void MonitorStore::push(Stream s, double t, const float* v) {
+  std::lock_guard<std::mutex> lock(mu_);
+  streams_[static_cast<std::size_t>(s)].push(t, v);
+}
+
+void MonitorStore::heard(std::size_t c, std::int64_t now_ns) {
+  std::lock_guard<std::mutex> lock(mu_);
+  health_[c].data_seen = true;
+  health_[c].last_heard_ns = now_ns;
+}
+
+void MonitorStore::set_alive(std::size_t c, int alive, bool lost_now) {
+  std::lock_guard<std::mutex> lock(mu_);
+  health_[c].alive = alive;
+  if (lost_now) ++health_[c].monitor_liveliness_lost;
+}
+
+void MonitorStore::set_health(std::size_t c, const ComponentStatus& h) {
+  std::lock_guard<std::mutex> lock(mu_);
+  ComponentStatus& s = health_[c];
+  s.health_seen = true;
+  s.state = h.state;
+  s.deadline_misses = h.deadline_misses;
+  s.liveliness_lost = h.liveliness_lost;
+  s.safe_episodes = h.safe_episodes;
+  s.max_input_age_ms = h.max_input_age_ms;
+  s.stamp = h.stamp;
+}
+
+void MonitorStore::set_replay_verdict(std::size_t c, const ComponentStatus& s) {
+  std::lock_guard<std::mutex> lock(mu_);
+  health_[c] = s;
+}
+
+double MonitorStore::latest_time() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  double t = 0.0;
+  for (const auto& s : streams_) t = std::max(t, s.last_time());
+  return t;
+}
+
+std::uint64_t MonitorStore::pushed(Stream s) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return streams_[static_cast<std::size_t>(s)].pushed();
+}
+
+std::string MonitorStore::frame_json(double b, std::int64_t k0, std::size_t n) const {
+  std::string out;
+  out.reserve(64 + n * 2 * 10 * 24);
+  out += "{\"b\":";
+  append_number(out, b);
+  out += ",\"k0\":" + std::to_string(k0) + ",\"n\":" + std::to_string(n) + ",\"now\":";
+  append_number(out, latest_time());
+  out += ",\"streams\":{";
+  const double from = static_cast<double>(k0) * b;
+  const double to = static_cast<double>(k0 + static_cast<std::int64_t>(n)) * b;
+  for (std::size_t si = 0; si < streams_.size(); ++si) {
+    const StreamRing& ring = streams_[si];
+    Decimator dec(b, k0, n, ring.columns().size());
+    std::uint64_t i = 0;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      i = ring.lower_bound(from);
+    }
+    for (bool more = true; more;) {
+      std::lock_guard<std::mutex> lock(mu_);
+      i = std::max(i, ring.first());  // overwritten under us: skip ahead (never happens in 10 %)
+      const std::uint64_t end = std::min(ring.pushed(), i + kChunk);
+      for (; i < end; ++i) {
+        const double t = ring.time(i);
+        if (t >= to) {
+          more = false;
+          break;
+        }
+        dec.add(t, ring.row(i));
+      }
+      if (i >= ring.pushed()) more = false;
+    }
+    if (si) out += ',';
+    out += '"';
+    out += ring.name();
+    out += "\":{";
+    for (std::size_t c = 0; c < ring.columns().size(); ++c) {
+      if (c) out += ',';
+      out += '"' + ring.columns()[c] + "\":[";
+      for (std::size_t k = 0; k < n; ++k) {
+        if (k) out += ',';
+        append_number(out, dec.first(k, c));
+        out += ',';
+        append_number(out, dec.second(k, c));
+      }
+      out += ']';
+    }
+    out += '}';
+  }
+  out += "}}";
+  return out;
+}
+
+std::string MonitorStore::status_of(std::size_t c, std::int64_t now_ns) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  const ComponentStatus& s = health_[c];
+  if (!s.replay_verdict.empty()) return s.replay_verdict;
+  if (!s.health_seen && !s.data_seen) return "waiting";
+  if (s.health_seen && s.state == 4) return "stopped";
+  const double silent_s = s.data_seen ? static_cast<double>(now_ns - s.last_heard_ns) * 1e-9 : 0;
+  if (s.alive == 0 || silent_s > meta_.lost_after_s) return "lost";
+  if (!s.data_seen) return state_name(s.state);
+  if (s.health_seen && s.state == 3) return "safe";
+  return "ok";
+}
+
+std::string MonitorStore::health_json(std::int64_t now_ns) const {
+  std::string out = "[";
+  for (std::size_t c = 0; c < kComponents.size(); ++c) {
+    const std::string status = status_of(c, now_ns);
+    std::lock_guard<std::mutex> lock(mu_);
+    const ComponentStatus& s = health_[c];
+    if (c) out += ',';
+    out += "{\"name\":\"" + std::string(kComponents[c]) + "\",\"status\":\"" + status +
+           "\",\"state\":\"" + (s.health_seen ? state_name(s.state) : "") + "\",\"liveliness\":\"";
+    out += s.alive < 0 ? "unknown" : (s.alive > 0 ? "alive" : "lost");
+    out += "\",\"deadline_misses\":" + std::to_string(s.deadline_misses) +
+           ",\"liveliness_lost\":" + std::to_string(s.liveliness_lost + s.monitor_liveliness_lost) +
+           ",\"safe_episodes\":" + std::to_string(s.safe_episodes) + ",\"max_input_age_ms\":";
+    append_number(out, s.max_input_age_ms);
+    out += ",\"last_heard_ms\":";
+    append_number(out, s.data_seen ? static_cast<double>(now_ns - s.last_heard_ns) * 1e-6
+                                   : std::nan(""));
+    out += '}';
+  }
+  out += ']';
+  return out;
+}
+
+std::string MonitorStore::meta_json() const {
+  std::string out = "{\"mode\":";
+  append_string(out, meta_.mode);
+  out += ",\"deployment\":";
+  append_string(out, meta_.deployment);
+  out += ",\"source\":";
+  append_string(out, meta_.source);
+  out += ",\"period_s\":";
+  append_number(out, meta_.period_s);
+  out += ",\"duration_s\":";
+  append_number(out, meta_.duration_s);
+  out += ",\"end_s\":";
+  append_number(out, meta_.end_s);
+  out += ",\"domain\":" + std::to_string(meta_.domain) + ",\"theta_min\":[";
+  for (std::size_t i = 0; i < 7; ++i) {
+    if (i) out += ',';
+    append_number(out, meta_.theta_min[i]);
+  }
+  out += "],\"theta_max\":[";
+  for (std::size_t i = 0; i < 7; ++i) {
+    if (i) out += ',';
+    append_number(out, meta_.theta_max[i]);
+  }
+  out += "],\"components\":[";
+  for (std::size_t c = 0; c < kComponents.size(); ++c) {
+    if (c) out += ',';
+    append_string(out, kComponents[c]);
+  }
+  out += "]}";
+  return out;
+}
+
+}  // namespace tether::monitor

@@ -1,0 +1,184 @@
+#include "runtime/monitor/replay_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "runtime/deployment_loader.h"
+
+namespace tether::monitor {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The text after "key": in the object that follows "within": { (summary.json's layout).
+std::string json_member(const std::string& text, const std::string& within,
+                        const std::string& key) {
+  const auto from = text.find("\"" + within + "\": {");
+  if (from == std::string::npos) return "";
+  const auto end = text.find('}', from);
+  const auto at = text.find("\"" + key + "\": ", from);
+  if (at == std::string::npos || at > end) return "";
+  std::size_t v = at + key.size() + 4;
+  if (text[v] == '"') return text.substr(v + 1, text.find('"', v + 1) - v - 1);
+  std::size_t e = v;
+  while (e < end && text[e] != ',' && text[e] != '}') ++e;
+  return text.substr(v, e - v);
+}
+
+}  // namespace
+
+double imposed_round_trip(const double* t, const double* tau1, const double* tau2, std::size_t n,
+                          std::size_t i) {
+  const double p = t[i] - tau2[i];
+  // Rows are at the control period; find the row pair around p.
+  const double* at = std::upper_bound(t, t + n, p);
+  std::size_t j = static_cast<std::size_t>(at - t);
+  if (j == 0) return tau2[i] + tau1[0];
+  if (j >= n) return tau2[i] + tau1[n - 1];
+  const double w = (p - t[j - 1]) / (t[j] - t[j - 1]);
+  return tau2[i] + tau1[j - 1] + w * (tau1[j] - tau1[j - 1]);
+}
+
+std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
+  const fs::path dir(run_dir);
+  if (!fs::is_directory(dir)) throw ReplayError(run_dir + ": no such run folder");
+  const fs::path summary_path = dir / "summary.json", rec_path = dir / "recording.csv",
+                 dep_path = dir / "deployment.resolved.yaml";
+  for (const fs::path& p : {summary_path, rec_path, dep_path}) {
+    if (!fs::is_regular_file(p)) {
+      throw ReplayError(p.string() + ": missing: not a complete run folder (a run writes it last)");
+    }
+  }
+  const std::string summary = read_all(summary_path);
+  if (summary.find("\"mode\"") == std::string::npos || summary.rfind('}') == std::string::npos) {
+    throw ReplayError(summary_path.string() + ": truncated or not a summary (no \"mode\")");
+  }
+  runtime::Deployment d;
+  try {
+    d = runtime::load_deployment(dep_path.string(), {});
+  } catch (const std::exception& e) {
+    throw ReplayError(std::string(e.what()));
+  }
+
+  // recording.csv: the header names the columns; every row has all of them.
+  std::ifstream in(rec_path);
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) {
+    throw ReplayError(rec_path.string() + ":1: empty (no header row)");
+  }
+  std::map<std::string, std::size_t> col;
+  {
+    std::stringstream hs(line);
+    std::string cell;
+    for (std::size_t i = 0; std::getline(hs, cell, ','); ++i) col[cell] = i;
+  }
+  const std::vector<std::string> need = {
+      "t",     "x_m",    "x_s",    "x_t",    "f_h",      "f_e",    "fh_star", "d",
+      "m",     "q",      "dq_dt",  "dd_dt",  "delay_margin", "delay_model_error", "tau1",
+      "tau2",  "theta1", "theta2", "theta3", "theta4",   "theta5", "theta6",  "theta7", "active"};
+  std::vector<std::size_t> idx;
+  for (const auto& c : need) {
+    const auto it = col.find(c);
+    if (it == col.end()) throw ReplayError(rec_path.string() + ":1: no column '" + c + "'");
+    idx.push_back(it->second);
+  }
+  std::vector<std::vector<double>> v(need.size());
+  std::vector<double> cells;
+  bool ends_with_newline = true;
+  for (long ln = 2; std::getline(in, line); ++ln) {
+    ends_with_newline = !in.eof();
+    cells.clear();
+    const char* p = line.c_str();
+    while (true) {
+      char* e = nullptr;
+      const double x = std::strtod(p, &e);
+      if (e == p) break;
+      cells.push_back(x);
+      p = e;
+      if (*p != ',') break;
+      ++p;
+    }
+    if (cells.size() != col.size() || *p != '\0') {
+      throw ReplayError(rec_path.string() + ":" + std::to_string(ln) + ": truncated row (" +
+                        std::to_string(cells.size()) + " of " + std::to_string(col.size()) +
+                        " values)");
+    }
+    for (std::size_t k = 0; k < need.size(); ++k) v[k].push_back(cells[idx[k]]);
+  }
+  if (!ends_with_newline) {
+    throw ReplayError(rec_path.string() + ": truncated (the last row has no end of line)");
+  }
+  const std::size_t n = v[0].size();
+  if (n == 0) throw ReplayError(rec_path.string() + ": no rows");
+
+  RunMeta meta;
+  meta.mode = "replay";
+  meta.deployment = d.name;
+  meta.source = fs::weakly_canonical(dir).string();
+  meta.period_s = d.period_s;
+  meta.duration_s = d.duration_s;
+  meta.end_s = v[0].back();
+  meta.domain = d.dds.domain;
+  for (int i = 0; i < 7; ++i) {
+    meta.theta_min[static_cast<std::size_t>(i)] = d.controller.gains.theta_min(i);
+    meta.theta_max[static_cast<std::size_t>(i)] = d.controller.gains.theta_max(i);
+  }
+  auto store = std::make_unique<MonitorStore>(meta, std::max(meta.end_s, d.duration_s) + 1.0);
+  auto at = [&](const char* name, std::size_t i) {
+    const auto k = std::find(need.begin(), need.end(), name) - need.begin();
+    return static_cast<float>(v[static_cast<std::size_t>(k)][i]);
+  };
+  const double* t = v[0].data();
+  const auto k1 = std::find(need.begin(), need.end(), "tau1") - need.begin();
+  const auto k2 = std::find(need.begin(), need.end(), "tau2") - need.begin();
+  const double* tau1 = v[static_cast<std::size_t>(k1)].data();
+  const double* tau2 = v[static_cast<std::size_t>(k2)].data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float tel[15] = {at("d", i),      at("m", i),      at("q", i),
+                           at("dq_dt", i),  at("dd_dt", i),  at("delay_margin", i),
+                           at("delay_model_error", i),       at("theta1", i),
+                           at("theta2", i), at("theta3", i), at("theta4", i),
+                           at("theta5", i), at("theta6", i), at("theta7", i),
+                           at("active", i)};
+    store->push(Stream::kTelemetry, t[i], tel);
+    const float ms[2] = {at("x_m", i), at("f_h", i)};
+    store->push(Stream::kMaster, t[i], ms);
+    const float ss[3] = {at("x_s", i), at("f_e", i), at("x_t", i)};
+    store->push(Stream::kSlave, t[i], ss);
+    const float op[1] = {at("fh_star", i)};
+    store->push(Stream::kOperator, t[i], op);
+    const float im[3] = {static_cast<float>(imposed_round_trip(t, tau1, tau2, n, i)),
+                         static_cast<float>(tau1[i]), static_cast<float>(tau2[i])};
+    store->push(Stream::kImposed, t[i], im);
+  }
+
+  // Health: what summary.json says of each process (a sim run has none).
+  for (std::size_t c = 0; c < kComponents.size(); ++c) {
+    ComponentStatus s;
+    const std::string exit = json_member(summary, kComponents[c], "exit");
+    s.replay_verdict = exit.empty() ? "sim" : (exit == "exit 0" ? "stopped" : "lost");
+    s.health_seen = !exit.empty();
+    s.state = 4;
+    s.deadline_misses =
+        static_cast<std::uint64_t>(std::atof(json_member(summary, kComponents[c], "deadline_misses").c_str()));
+    s.safe_episodes =
+        static_cast<std::uint64_t>(std::atof(json_member(summary, kComponents[c], "safe_episodes").c_str()));
+    s.max_input_age_ms = std::atof(json_member(summary, kComponents[c], "max_input_age_ms").c_str());
+    store->set_replay_verdict(c, s);
+  }
+  return store;
+}
+
+}  // namespace tether::monitor

@@ -1,0 +1,29 @@
+// `tether monitor --replay RUN_DIR`: a finished run folder loaded into a MonitorStore, so the
+// dashboard shows it exactly as it showed the live run. The folder is checked whole before
+// anything is served: a missing folder, a missing or unreadable summary.json or
+// deployment.resolved.yaml, a recording.csv without a column the dashboard needs, or a
+// truncated row is an error naming the file (and line).
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "runtime/monitor/monitor_store.h"
+
+namespace tether::monitor {
+
+class ReplayError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir);
+
+// tau2(t) + tau1(t - tau2(t)): the round trip the relay's profile imposes on the sample that
+// reaches the controller at t, from the tau1/tau2 columns (linear between rows). Shared by
+// replay and `tether plot`.
+double imposed_round_trip(const double* t, const double* tau1, const double* tau2, std::size_t n,
+                          std::size_t i);
+
+}  // namespace tether::monitor

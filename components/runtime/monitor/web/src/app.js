@@ -1,0 +1,319 @@
+// The dashboard of `tether monitor`. The server decimates: every frame carries, per bucket
+// of width b (a pixel's worth of time) and per column, the min and the max in time order.
+// Here each bucket becomes two points, so a spike of one sample is drawn at any window.
+// Live frames arrive by server-sent events; a replay is fetched by range.
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import './style.css';
+
+const MS = 1e3;
+const MM = 1e3;
+
+// Each chart: its series as [stream, column, label, scale, colour].
+const CHARTS = [
+  { id: 'delay', title: 'Round trip d(t): measured vs imposed by the relay [ms]', series: [
+    ['telemetry', 'd', 'd measured', MS, '#1565c0'],
+    ['imposed', 'd_imposed', 'd imposed (relay)', MS, '#ef6c00']] },
+  { id: 'rate', title: 'dd/dt and the margin 1 − dd/dt (the paper needs > 0)', series: [
+    ['telemetry', 'dd_dt', 'dd/dt', 1, '#6a1b9a'],
+    ['telemetry', 'delay_margin', 'margin 1 − dd/dt', 1, '#2e7d32']] },
+  { id: 'mq', title: 'm(t) and q(t) [s]', series: [
+    ['telemetry', 'm', 'm', 1, '#1565c0'],
+    ['telemetry', 'q', 'q', 1, '#c62828']] },
+  { id: 'qdot', title: 'dq/dt', series: [['telemetry', 'dq_dt', 'dq/dt', 1, '#00838f']] },
+  { id: 'model', title: "Delay model's prediction error: measured m − predicted m [ms]", series: [
+    ['telemetry', 'delay_model_error', 'error', MS, '#ad1457']] },
+  { id: 'positions', title: 'Positions [mm]', series: [
+    ['master', 'x_m', 'x_m', MM, '#1565c0'],
+    ['slave', 'x_s', 'x_s', MM, '#ef6c00'],
+    ['slave', 'x_t', 'x_t (tool)', MM, '#2e7d32']] },
+  { id: 'forces', title: 'Forces [N]', series: [
+    ['master', 'f_h', 'f_h', 1, '#1565c0'],
+    ['slave', 'f_e', 'f_e', 1, '#ef6c00'],
+    ['operator', 'fh_star', 'f_h*', 1, '#9e9e9e']] },
+  { id: 'theta', title: 'θ̂ within its bounds: (θ̂ − min)/(max − min), 0 and 1 are the bounds', series: [
+    ['telemetry', 'theta1', 'K1/M1', 'theta0', '#1565c0'],
+    ['telemetry', 'theta2', 'D1/M1', 'theta1', '#ef6c00'],
+    ['telemetry', 'theta3', '1/M1', 'theta2', '#2e7d32'],
+    ['telemetry', 'theta4', 'fh*/M1', 'theta3', '#c62828'],
+    ['telemetry', 'theta5', 'K2/M2', 'theta4', '#6a1b9a'],
+    ['telemetry', 'theta6', 'D2/M2', 'theta5', '#00838f'],
+    ['telemetry', 'theta7', '1/M2', 'theta6', '#5d4037']] },
+];
+const THETA_NAMES = ['K1/M1', 'D1/M1', '1/M1', 'fh*/M1', 'K2/M2', 'D2/M2', '1/M2'];
+
+// What tests and benchmarks read (the page's state, not a copy of the DOM).
+const hook = {
+  frames: 0, fps: 0, points: {}, last: {}, health: [], bytes: 0, renderMs: [], errors: 0,
+  mode: '', paused: false,
+};
+window.__tether = hook;
+
+let meta = null;
+let windowS = 10;
+let paused = false;
+let source = null;
+// The bucket ring: bucket k lives at slot k mod n; two values per bucket.
+let ring = null;
+const charts = {};
+
+function el(tag, attrs = {}, text = '') {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text) e.textContent = text;
+  return e;
+}
+
+function chartWidth() {
+  const box = document.getElementById('charts');
+  return Math.max(300, Math.floor(box.clientWidth / 2) - 20);
+}
+
+function makeCharts() {
+  const box = document.getElementById('charts');
+  box.innerHTML = '';
+  const w = chartWidth();
+  for (const c of CHARTS) {
+    const div = el('div', { class: 'chart', id: 'chart-' + c.id, 'data-points': '0' });
+    div.appendChild(el('h3', {}, c.title));
+    box.appendChild(div);
+    const opts = {
+      width: w, height: 190,
+      scales: { x: { time: false } },
+      legend: { live: false },
+      cursor: { drag: { x: false, y: false } },
+      series: [{ label: 't [s]' }, ...c.series.map((s) => ({
+        label: s[2], stroke: s[4], width: 1, spanGaps: false, points: { show: false },
+      }))],
+      axes: [{ label: 't [s]' }, { size: 60 }],
+    };
+    const data = [[], ...c.series.map(() => [])];
+    charts[c.id] = { spec: c, plot: new uPlot(opts, data, div), div };
+  }
+}
+
+function newRing(b, n) {
+  return { b, n, kEnd: null, cols: new Map() };
+}
+
+function column(key) {
+  let a = ring.cols.get(key);
+  if (!a) {
+    a = new Float64Array(2 * ring.n).fill(NaN);
+    ring.cols.set(key, a);
+  }
+  return a;
+}
+
+function slot(k) {
+  return ((k % ring.n) + ring.n) % ring.n;
+}
+
+function applyFrame(f, reset) {
+  if (reset || ring.kEnd === null) {
+    for (const a of ring.cols.values()) a.fill(NaN);
+    ring.kEnd = f.k0 + f.n - 1;
+  }
+  const end = Math.max(ring.kEnd, f.k0 + f.n - 1);
+  // Buckets entering the window start empty: a silent stream shows a gap, not old data.
+  for (let k = Math.max(ring.kEnd + 1, end - ring.n + 1); k <= end; k++) {
+    const s = 2 * slot(k);
+    for (const a of ring.cols.values()) { a[s] = NaN; a[s + 1] = NaN; }
+  }
+  ring.kEnd = end;
+  const first = end - ring.n + 1;
+  for (const [stream, cols] of Object.entries(f.streams)) {
+    for (const [name, vals] of Object.entries(cols)) {
+      const a = column(stream + '.' + name);
+      for (let i = 0; i < f.n; i++) {
+        const k = f.k0 + i;
+        if (k < first) continue;
+        const s = 2 * slot(k);
+        const v0 = vals[2 * i], v1 = vals[2 * i + 1];
+        a[s] = v0 === null ? NaN : v0;
+        a[s + 1] = v1 === null ? NaN : v1;
+      }
+    }
+  }
+}
+
+function scaleOf(s) {
+  if (typeof s[3] === 'number') return (v) => v * s[3];
+  const i = Number(s[3].slice(5));
+  const lo = meta.theta_min[i], hi = meta.theta_max[i];
+  return (v) => (v - lo) / (hi - lo);
+}
+
+function render() {
+  if (!ring || ring.kEnd === null) return;
+  const t0 = performance.now();
+  const n = ring.n, b = ring.b, first = ring.kEnd - n + 1;
+  const x = new Array(2 * n);
+  for (let i = 0; i < n; i++) {
+    x[2 * i] = (first + i) * b;
+    x[2 * i + 1] = (first + i + 0.5) * b;
+  }
+  for (const c of Object.values(charts)) {
+    let points = 0;
+    const ys = c.spec.series.map((s) => {
+      const a = ring.cols.get(s[0] + '.' + s[1]);
+      const f = scaleOf(s);
+      const y = new Array(2 * n);
+      let lastV = null;
+      for (let i = 0; i < n; i++) {
+        const sl = 2 * slot(first + i);
+        for (let j = 0; j < 2; j++) {
+          const v = a ? a[sl + j] : NaN;
+          if (Number.isNaN(v)) {
+            y[2 * i + j] = null;
+          } else {
+            y[2 * i + j] = f(v);
+            lastV = v;
+            points++;
+          }
+        }
+      }
+      hook.last[s[0] + '.' + s[1]] = lastV;
+      return y;
+    });
+    c.plot.setData([x, ...ys]);
+    hook.points[c.spec.id] = points;
+    c.div.setAttribute('data-points', String(points));
+  }
+  hook.renderMs.push(performance.now() - t0);
+  if (hook.renderMs.length > 600) hook.renderMs.shift();
+  renderTheta();
+}
+
+function fmt(v, digits = 3) {
+  return v === null || v === undefined || Number.isNaN(v) ? '–' : Number(v).toPrecision(digits);
+}
+
+function renderHealth(rows) {
+  hook.health = rows;
+  const body = document.querySelector('#health tbody');
+  body.innerHTML = '';
+  for (const r of rows) {
+    const tr = el('tr', { 'data-component': r.name, 'data-status': r.status });
+    tr.appendChild(el('td', {}, r.name));
+    tr.appendChild(el('td', { class: 'status' }, r.status));
+    tr.appendChild(el('td', {}, r.state || '–'));
+    tr.appendChild(el('td', {}, r.liveliness + (r.liveliness_lost ? ` (${r.liveliness_lost} lost)` : '')));
+    tr.appendChild(el('td', {}, String(r.deadline_misses)));
+    tr.appendChild(el('td', {}, fmt(r.max_input_age_ms)));
+    tr.appendChild(el('td', {}, fmt(r.last_heard_ms, 2)));
+    body.appendChild(tr);
+  }
+}
+
+function renderTheta() {
+  const body = document.querySelector('#theta tbody');
+  body.innerHTML = '';
+  for (let i = 0; i < 7; i++) {
+    const v = hook.last['telemetry.theta' + (i + 1)];
+    const tr = el('tr');
+    tr.appendChild(el('td', {}, THETA_NAMES[i]));
+    tr.appendChild(el('td', {}, fmt(meta.theta_min[i])));
+    const out = v !== null && v !== undefined && (v < meta.theta_min[i] || v > meta.theta_max[i]);
+    tr.appendChild(el('td', out ? { class: 'out' } : {}, fmt(v, 4)));
+    tr.appendChild(el('td', {}, fmt(meta.theta_max[i])));
+    body.appendChild(tr);
+  }
+}
+
+function bucketWidth() {
+  return windowS / chartWidth();
+}
+
+let fpsCount = 0;
+let fpsSince = performance.now();
+
+function onFrame(msg) {
+  hook.frames++;
+  fpsCount++;
+  const now = performance.now();
+  if (now - fpsSince >= 1000) {
+    hook.fps = (fpsCount * 1000) / (now - fpsSince);
+    fpsCount = 0;
+    fpsSince = now;
+  }
+  applyFrame(msg.frame, msg.reset);
+  renderHealth(msg.health);
+  hook.now = msg.frame.now;
+  if (!paused) render();
+  document.getElementById('status').textContent =
+    `${meta.mode} · t = ${fmt(msg.frame.now, 5)} s · ${hook.fps.toFixed(1)} frames/s` + (paused ? ' · paused' : '');
+}
+
+function connect() {
+  if (source) source.close();
+  const b = bucketWidth();
+  ring = newRing(b, Math.ceil(windowS / b) + 1);
+  source = new EventSource(`/api/stream?b=${b}&window=${windowS}`);
+  source.onmessage = (e) => {
+    hook.bytes += e.data.length;
+    try {
+      onFrame(JSON.parse(e.data));
+    } catch (err) {
+      hook.errors++;
+      console.error(err);
+    }
+  };
+  source.onerror = () => { hook.errors++; };
+}
+
+async function fetchReplay() {
+  const b = bucketWidth();
+  const scrub = document.getElementById('scrub');
+  const end = Math.max(windowS, meta.end_s * Number(scrub.value));
+  document.getElementById('scrub-t').textContent = fmt(end, 4) + ' s';
+  const from = end - windowS;
+  ring = newRing(b, Math.ceil(windowS / b) + 1);
+  const res = await fetch(`/api/range?from=${from}&to=${end}&b=${b}`);
+  const msg = await res.json();
+  hook.bytes += JSON.stringify(msg).length;
+  hook.frames++;
+  msg.frame.n = Math.min(msg.frame.n, ring.n);
+  applyFrame(msg.frame, true);
+  renderHealth(msg.health);
+  render();
+  document.getElementById('status').textContent = `replay · ${meta.deployment} · ${fmt(meta.end_s, 4)} s recorded`;
+}
+
+async function main() {
+  meta = await (await fetch('/api/meta')).json();
+  hook.mode = meta.mode;
+  document.getElementById('run').textContent =
+    `${meta.deployment} (${meta.mode}${meta.mode === 'live' ? ', domain ' + meta.domain : ''})`;
+  makeCharts();
+  const sel = document.getElementById('window');
+  if (meta.mode === 'replay') {
+    // The smallest window that shows the whole run.
+    const fit = [...sel.options].find((o) => Number(o.value) >= meta.end_s);
+    sel.value = fit ? fit.value : '600';
+    document.getElementById('scrub-label').hidden = false;
+    document.getElementById('pause').hidden = true;
+  }
+  windowS = Number(sel.value);
+  sel.addEventListener('change', () => {
+    windowS = Number(sel.value);
+    if (meta.mode === 'replay') fetchReplay(); else connect();
+  });
+  document.getElementById('pause').addEventListener('click', (e) => {
+    paused = !paused;
+    hook.paused = paused;
+    e.target.textContent = paused ? 'Resume' : 'Pause';
+    if (!paused) render();
+  });
+  document.getElementById('scrub').addEventListener('input', () => fetchReplay());
+  window.addEventListener('resize', () => {
+    for (const c of Object.values(charts)) c.plot.setSize({ width: chartWidth(), height: 190 });
+  });
+  if (meta.mode === 'replay') await fetchReplay(); else connect();
+  hook.ready = true;
+}
+
+main().catch((e) => {
+  hook.errors++;
+  document.getElementById('status').textContent = 'error: ' + e;
+});
