@@ -204,5 +204,24 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
+    <!-- `tether monitor` reads the periodic topics with this: the same best effort and
+         liveliness lease as "periodic" (a dead component shows as lost after 100 ms), no
+         deadline, and a deep history, so a monitor descheduled for a few ms (it runs at normal
+         priority beside six SCHED_FIFO loops) catches up instead of keeping only the newest
+         sample. The components' own readers keep the newest only, as control needs. -->
+    <data_reader profile_name="monitor">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>512</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+    </data_reader>
   </profiles>
 </dds>

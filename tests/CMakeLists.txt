@@ -13,8 +13,10 @@ add_executable(tether-unit-tests
   unit/test_expression.cpp
   unit/test_delay_profile.cpp
   unit/test_rtt_trace_file.cpp
+  unit/test_monitor_decimator.cpp
 )
-target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime GTest::gtest_main)
+target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime tether_monitor
+                      GTest::gtest_main)
 target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-unit-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
@@ -36,7 +38,8 @@ target_sources(tether-scenario-tests PRIVATE
 
 # Allocation counting replaces the global operator new: it gets a binary of its own.
 add_executable(tether-allocation-tests unit/test_no_allocation.cpp)
-target_link_libraries(tether-allocation-tests PRIVATE tether_runtime GTest::gtest_main)
+target_link_libraries(tether-allocation-tests PRIVATE tether_runtime tether_monitor
+                      GTest::gtest_main)
 target_include_directories(tether-allocation-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-allocation-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-allocation-tests DISCOVERY_TIMEOUT 60)

@@ -32,6 +32,8 @@ struct DdsSettings {
   std::string periodic_profile = "periodic";
   std::string delayed_profile = "delayed";  // the relay's delayed copies
   std::string event_profile = "event";
+  // The data reader profile `tether monitor` reads the periodic topics with (deep history).
+  std::string monitor_profile = "monitor";
   int domain = 0;
   double discovery_timeout_s = 10.0;
   // Safety: an input older than this puts the affected side in safe mode.

@@ -48,7 +48,7 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
       s.lines.emplace_back("dds." + key, set ? -1 : line(m.yaml()[key]));
     };
     for (const char* k : {"qos_file", "participant_profile", "periodic_profile", "delayed_profile",
-                          "event_profile"})
+                          "event_profile", "monitor_profile"})
       note(k);
     if (m.has("qos_file")) {
       const fs::path p(m.text("qos_file"));
@@ -63,6 +63,7 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir) {
     s.periodic_profile = m.text_or("periodic_profile", s.periodic_profile);
     s.delayed_profile = m.text_or("delayed_profile", s.delayed_profile);
     s.event_profile = m.text_or("event_profile", s.event_profile);
+    s.monitor_profile = m.text_or("monitor_profile", s.monitor_profile);
     const double domain = m.number_or("domain", 0);
     if (domain < 0 || domain > 232 || domain != static_cast<int>(domain)) {
       m.fail("domain", "must be a whole number in [0, 232] (got " + to_text(domain) + ")");

@@ -8,6 +8,7 @@
 
 #include "controller/controller.h"
 #include "runtime/lockstep_executor.h"
+#include "runtime/monitor/monitor_store.h"
 #include "support/paper.h"
 
 namespace {
@@ -78,6 +79,23 @@ TEST(NoAllocation, RobustProfileOnARealTraceAllocatesNothingInSteadyState) {
   // The schedule, the sample clock and the tool's catch-up steps after a stall, together.
   expect_steady_state_allocates_nothing(runtime::load_deployment(
       test::source_path("deployment/trace-fibre-repeater.yaml"), {"duration_s=25"}));
+}
+
+// What the monitor's DDS listeners do for every 1 kHz sample, beyond the first fill.
+TEST(NoAllocation, MonitorPushNeverAllocates) {
+  monitor::RunMeta meta;
+  monitor::MonitorStore store(meta, 2.0);  // small rings: the test wraps them
+  float row[15] = {};
+  const long before = g_allocations.load();
+  for (long k = 0; k < 10000; ++k) {
+    row[0] = static_cast<float>(k);
+    store.push(monitor::Stream::kTelemetry, static_cast<double>(k) * 1e-3, row);
+    store.push(monitor::Stream::kSlave, static_cast<double>(k) * 1e-3, row);
+    store.heard(2, k);
+    store.set_alive(2, 1, false);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(store.pushed(monitor::Stream::kTelemetry), 10000u);
 }
 
 TEST(NoAllocation, CounterSeesAllocations) {

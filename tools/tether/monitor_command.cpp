@@ -4,6 +4,8 @@
 #include <signal.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -45,9 +47,18 @@ int run_monitor(const MonitorOptions& o) {
   } else {
     try {
       d = runtime::load_deployment(o.deployment, o.overrides);
-      dds::check_profiles(dds::profiles_of(d));
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
+    try {
+      dds::check_profiles(dds::profiles_of(d));
+      dds::check_reader_profile(d.dds.qos_file, d.dds.monitor_profile);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      const bool mon = what.find("'" + d.dds.monitor_profile + "'") != std::string::npos;
+      std::cerr << "error: " << o.deployment << ": "
+                << (mon ? "dds.monitor_profile: " : "dds: ") << what << "\n";
       return 2;
     }
     store = std::make_unique<monitor::MonitorStore>(monitor::live_meta(d), kHistory_s);
@@ -71,12 +82,31 @@ int run_monitor(const MonitorOptions& o) {
   // Only once the port is ours: a busy port leaves no participant behind.
   std::unique_ptr<monitor::LiveSource> live;
   if (o.replay.empty()) {
+    // Fast DDS's receive threads inherit this thread's policy when the participant is
+    // created: SCHED_FIFO below the components' loops, so the monitor never delays them but
+    // is not starved by ordinary processes either (at normal priority, with the six loops and
+    // a build on two cores, it lost 2-14 % of the 1 kHz samples; at FIFO 10 none).
+    const int prio = std::max(1, d.dds.realtime_priority - 10);
+    const bool rt = d.dds.realtime_priority > 0;
+    if (rt) {
+      sched_param sp{};
+      sp.sched_priority = prio;
+      const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+      if (rc != 0 && !o.quiet) {
+        std::cerr << "monitor: SCHED_FIFO " << prio << " refused (" << std::strerror(rc)
+                  << "): receiving at normal priority, samples may be lost under load\n";
+      }
+    }
     try {
       live = std::make_unique<monitor::LiveSource>(d, *store);
     } catch (const std::exception& e) {
       std::cerr << "error: monitor: " << e.what() << "\n";
       return 1;
     }
+    // The HTTP threads (started below) at normal priority: decimating for a browser is not
+    // worth preempting anyone for.
+    sched_param normal{};
+    if (rt) pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
   }
   std::thread serving([&] { server.serve(); });
   std::cout << "monitor: http://127.0.0.1:" << port << "/ ("

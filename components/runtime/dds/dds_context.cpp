@@ -53,6 +53,14 @@ void check_profiles(const DdsProfiles& p) {
   }
 }
 
+void check_reader_profile(const std::string& qos_file, const std::string& name) {
+  load_once(qos_file);
+  eprosima::fastrtps::SubscriberAttributes r;
+  if (xml::XMLProfileManager::fillSubscriberAttributes(name, r, false) != xml::XMLP_ret::XML_OK) {
+    throw DdsError(qos_file + ": no data_reader profile '" + name + "'");
+  }
+}
+
 void bind_udp_to(fdds::DomainParticipantQos& qos, const std::string& address) {
   for (auto& t : qos.transport().user_transports) {
     auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t);

@@ -39,6 +39,8 @@ void bind_udp_to(fdds::DomainParticipantQos& qos, const std::string& address);
 // Loads the XML file and checks that every named profile exists in it, without creating
 // anything. Throws DdsError naming the file and the missing profile.
 void check_profiles(const DdsProfiles& p);
+// The same for one data reader profile (the monitor's).
+void check_reader_profile(const std::string& qos_file, const std::string& name);
 
 class DdsContext {
  public:

@@ -100,7 +100,7 @@ struct LiveSource::Impl {
         ctx(dds::profiles_of(d), "tether/monitor") {
     cmd_egress.resize(kCommandRing);
     cmd_imposed.resize(kCommandRing);
-    const auto& p = d.dds.periodic_profile;
+    const auto& p = d.dds.monitor_profile;
     auto add = [&](auto tap) { taps.emplace_back(std::move(tap)); };
     using TelTap = Tap<msg::ControllerTelemetry, msg::ControllerTelemetryPubSubType>;
     using StateTap = Tap<msg::DeviceState, msg::DeviceStatePubSubType>;
