@@ -51,7 +51,8 @@ double imposed_round_trip(const double* t, const double* tau1, const double* tau
   return tau2[i] + tau1[j - 1] + w * (tau1[j] - tau1[j - 1]);
 }
 
-std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
+RunRecording load_run_folder(const std::string& run_dir) {
+  RunRecording out;
   const fs::path dir(run_dir);
   if (!fs::is_directory(dir)) throw ReplayError(run_dir + ": no such run folder");
   const fs::path summary_path = dir / "summary.json", rec_path = dir / "recording.csv",
@@ -61,13 +62,13 @@ std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
       throw ReplayError(p.string() + ": missing: not a complete run folder (a run writes it last)");
     }
   }
-  const std::string summary = read_all(summary_path);
+  out.summary = read_all(summary_path);
+  const std::string& summary = out.summary;
   if (summary.find("\"mode\"") == std::string::npos || summary.rfind('}') == std::string::npos) {
     throw ReplayError(summary_path.string() + ": truncated or not a summary (no \"mode\")");
   }
-  runtime::Deployment d;
   try {
-    d = runtime::load_deployment(dep_path.string(), {});
+    out.deployment = runtime::load_deployment(dep_path.string(), {});
   } catch (const std::exception& e) {
     throw ReplayError(std::string(e.what()));
   }
@@ -94,7 +95,9 @@ std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
     if (it == col.end()) throw ReplayError(rec_path.string() + ":1: no column '" + c + "'");
     idx.push_back(it->second);
   }
-  std::vector<std::vector<double>> v(need.size());
+  std::vector<std::vector<double>>& v = out.columns;
+  v.assign(need.size(), {});
+  out.names = need;
   std::vector<double> cells;
   bool ends_with_newline = true;
   for (long ln = 2; std::getline(in, line); ++ln) {
@@ -120,8 +123,39 @@ std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
   if (!ends_with_newline) {
     throw ReplayError(rec_path.string() + ": truncated (the last row has no end of line)");
   }
-  const std::size_t n = v[0].size();
-  if (n == 0) throw ReplayError(rec_path.string() + ": no rows");
+  if (v[0].empty()) throw ReplayError(rec_path.string() + ": no rows");
+  return out;
+}
+
+const std::vector<double>& RunRecording::col(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw std::out_of_range("no column " + name);
+  return columns[static_cast<std::size_t>(it - names.begin())];
+}
+
+double summary_number(const std::string& summary, const std::string& within,
+                      const std::string& key) {
+  std::size_t from = 0;
+  if (!within.empty()) {
+    from = summary.find("\"" + within + "\": {");
+    if (from == std::string::npos) return std::nan("");
+  }
+  const auto at = summary.find("\"" + key + "\": ", from);
+  if (at == std::string::npos) return std::nan("");
+  const char* p = summary.c_str() + at + key.size() + 4;
+  char* e = nullptr;
+  const double v = std::strtod(p, &e);
+  return e == p ? std::nan("") : v;
+}
+
+std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
+  const RunRecording rec = load_run_folder(run_dir);
+  const fs::path dir(run_dir);
+  const runtime::Deployment& d = rec.deployment;
+  const std::string& summary = rec.summary;
+  const std::vector<std::string>& need = rec.names;
+  const std::vector<std::vector<double>>& v = rec.columns;
+  const std::size_t n = rec.rows();
 
   RunMeta meta;
   meta.mode = "replay";

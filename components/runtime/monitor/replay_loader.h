@@ -8,6 +8,9 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "runtime/deployment.h"
 
 #include "runtime/monitor/monitor_store.h"
 
@@ -18,7 +21,23 @@ class ReplayError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A run folder read and checked: its deployment, summary.json and the recording's columns
+// the monitor and the figures use (`t`, positions, forces, delay, θ̂, ...), whole.
+struct RunRecording {
+  runtime::Deployment deployment;
+  std::string summary;
+  std::vector<std::string> names;          // the columns read, in this order
+  std::vector<std::vector<double>> columns;  // one per name, one value per row
+  const std::vector<double>& col(const std::string& name) const;
+  std::size_t rows() const { return columns.empty() ? 0 : columns[0].size(); }
+};
+
+RunRecording load_run_folder(const std::string& run_dir);  // throws ReplayError
 std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir);
+
+// A number from summary.json: "key" inside the object "within" (empty: anywhere). NaN if absent.
+double summary_number(const std::string& summary, const std::string& within,
+                      const std::string& key);
 
 // tau2(t) + tau1(t - tau2(t)): the round trip the relay's profile imposes on the sample that
 // reaches the controller at t, from the tau1/tau2 columns (linear between rows). Shared by
