@@ -73,3 +73,12 @@ add_executable(tether-qos-tests unit/test_qos_profiles.cpp)
 target_link_libraries(tether-qos-tests PRIVATE tether_dds GTest::gtest_main)
 target_compile_definitions(tether-qos-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-qos-tests DISCOVERY_TIMEOUT 60)
+
+# End to end in headless Chromium (Debian's chromium, driven by playwright-core from the
+# dashboard's npm packages): `tether run` + `tether monitor` + the page. Screenshots in
+# build/test-artifacts/monitor/. Exit 77 (no Chromium) is a skip, said so in the output.
+add_test(NAME e2e.MonitorInChromium
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/monitor_e2e.cjs)
+set_tests_properties(e2e.MonitorInChromium PROPERTIES
+  RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77
+  ENVIRONMENT "TETHER_BIN=$<TARGET_FILE:tether>;TETHER_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/monitor;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules;DOMAIN=221")

@@ -9,7 +9,14 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev fastddsgen fastdds-tools
+  libcpp-httplib-dev gnuplot-nox fonts-dejavu-core chromium
 )
+# The dashboard's front end is built with npm (package-lock.json in
+# components/runtime/monitor/web). Debian's nodejs and npm, unless a Node.js with npm is
+# already installed (e.g. from NodeSource, whose nodejs package conflicts with Debian's npm).
+if ! command -v npm >/dev/null 2>&1; then
+  PACKAGES+=(nodejs npm)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -45,9 +45,10 @@ const THETA_NAMES = ['K1/M1', 'D1/M1', '1/M1', 'fh*/M1', 'K2/M2', 'D2/M2', '1/M2
 // What tests and benchmarks read (the page's state, not a copy of the DOM).
 const hook = {
   frames: 0, fps: 0, points: {}, last: {}, health: [], bytes: 0, renderMs: [], errors: 0,
-  mode: '', paused: false,
+  mode: '', paused: false, transitions: [],
 };
 window.__tether = hook;
+hook.renderNow = () => render();
 
 let meta = null;
 let windowS = 10;
@@ -189,8 +190,17 @@ function fmt(v, digits = 3) {
   return v === null || v === undefined || Number.isNaN(v) ? '–' : Number(v).toPrecision(digits);
 }
 
+const lastStatus = {};
+
 function renderHealth(rows) {
   hook.health = rows;
+  for (const r of rows) {
+    if (lastStatus[r.name] !== r.status) {
+      hook.transitions.push([performance.now() | 0, r.name, r.status]);
+      if (hook.transitions.length > 200) hook.transitions.shift();
+      lastStatus[r.name] = r.status;
+    }
+  }
   const body = document.querySelector('#health tbody');
   body.innerHTML = '';
   for (const r of rows) {
@@ -225,6 +235,34 @@ function bucketWidth() {
   return windowS / chartWidth();
 }
 
+// Charts redraw from requestAnimationFrame, at most every `minInterval` ms: 50 ms (20 Hz)
+// normally, longer when drawing and painting take more than half of the main thread (software
+// rendering on a loaded machine), so the page always stays responsive. Frames still arrive
+// and are applied at the server's rate; only the drawing is coalesced.
+let dirty = false;
+let minInterval = 50;
+let lastRender = 0;
+let renderStart = -1;
+
+function drawLoop(now) {
+  if (renderStart >= 0) {
+    // The previous render's whole cost, script and paint, is known at the next animation frame.
+    const cost = now - renderStart;
+    minInterval = Math.min(1000, Math.max(50, 2 * cost));
+    hook.paintMs = cost;
+    renderStart = -1;
+  }
+  if (dirty && !paused && now - lastRender >= minInterval) {
+    dirty = false;
+    lastRender = now;
+    renderStart = performance.now();
+    render();
+    hook.renders = (hook.renders || 0) + 1;
+  }
+  requestAnimationFrame(drawLoop);
+}
+requestAnimationFrame(drawLoop);
+
 let fpsCount = 0;
 let fpsSince = performance.now();
 
@@ -240,7 +278,7 @@ function onFrame(msg) {
   applyFrame(msg.frame, msg.reset);
   renderHealth(msg.health);
   hook.now = msg.frame.now;
-  if (!paused) render();
+  dirty = true;
   document.getElementById('status').textContent =
     `${meta.mode} · t = ${fmt(msg.frame.now, 5)} s · ${hook.fps.toFixed(1)} frames/s` + (paused ? ' · paused' : '');
 }
@@ -303,7 +341,7 @@ async function main() {
     paused = !paused;
     hook.paused = paused;
     e.target.textContent = paused ? 'Resume' : 'Pause';
-    if (!paused) render();
+    if (!paused) dirty = true;
   });
   document.getElementById('scrub').addEventListener('input', () => fetchReplay());
   window.addEventListener('resize', () => {

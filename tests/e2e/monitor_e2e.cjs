@@ -1,0 +1,201 @@
+// End to end in headless Chromium: a real `tether run` (six processes on loopback), a real
+// `tether monitor`, the real page. Checks that every chart receives data at >= 20 frames/s,
+// that the measured round trip agrees with the one the relay imposed, that pause freezes the
+// charts, that a slave killed with -9 shows as lost within 1 s (and back after --restart),
+// and that --replay of the finished run folder shows it. Screenshots go to ARTIFACTS.
+// Every wait is bounded. Exit 0 pass, 1 fail, 77 skip (no Chromium).
+'use strict';
+const fs = require('fs');
+const path = require('path');
+const { spawn } = require('child_process');
+
+const BIN = process.env.TETHER_BIN;
+const SRC = process.env.TETHER_SOURCE_DIR;
+const ART = process.env.ARTIFACTS;
+const DOMAIN = process.env.DOMAIN || '221';
+const CHROMIUM = '/usr/bin/chromium';
+const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+
+if (!fs.existsSync(CHROMIUM)) {
+  console.log(`SKIP: ${CHROMIUM} not found (tools/setup.sh installs Debian's chromium)`);
+  process.exit(77);
+}
+let chromium;
+try {
+  ({ chromium } = require('playwright-core'));
+} catch (e) {
+  console.log('SKIP: playwright-core not installed (the build runs npm ci): ' + e.message);
+  process.exit(77);
+}
+
+const children = [];
+function start(args, name) {
+  const p = spawn(BIN, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+  p.out = '';
+  p.stdout.on('data', (d) => { p.out += d; });
+  p.stderr.on('data', (d) => { p.out += d; });
+  p.exited = new Promise((res) => p.on('exit', (code, sig) => res({ code, sig })));
+  p.label = name;
+  children.push(p);
+  return p;
+}
+async function until(what, fn, seconds) {
+  const end = Date.now() + seconds * 1000;
+  for (;;) {
+    const v = await fn();
+    if (v) return v;
+    if (Date.now() > end) throw new Error(`timed out after ${seconds} s waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 50));
+  }
+}
+// Children of `parent` whose command line contains `needle` (from /proc).
+function childrenMatching(parent, needle) {
+  const out = [];
+  for (const e of fs.readdirSync('/proc')) {
+    if (!/^\d+$/.test(e)) continue;
+    try {
+      const stat = fs.readFileSync(`/proc/${e}/stat`, 'utf8');
+      const ppid = Number(stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1]);
+      if (ppid !== parent) continue;
+      const cmd = fs.readFileSync(`/proc/${e}/cmdline`, 'utf8').split('\0').join(' ');
+      if (cmd.includes(needle)) out.push(Number(e));
+    } catch (_) { /* gone */ }
+  }
+  return out;
+}
+function check(cond, msg) {
+  if (!cond) throw new Error('FAILED: ' + msg);
+  console.log('ok: ' + msg);
+}
+async function url(mon) {
+  const m = await until('the monitor to listen', () => /monitor: (http:\/\/127\.0\.0\.1:\d+\/)/.exec(mon.out), 20);
+  return m[1];
+}
+
+async function main() {
+  fs.mkdirSync(ART, { recursive: true });
+  const runDir = path.join(ART, 'run');
+  fs.rmSync(runDir, { recursive: true, force: true });
+  const deployment = path.join(SRC, 'deployment/paper.yaml');
+  const mon = start(['monitor', '--deployment', deployment, '--set', `dds.domain=${DOMAIN}`, '--port', '0'], 'monitor');
+  const address = await url(mon);
+
+  let run = null;
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: FLAGS });
+  let page = null;
+  try {
+    page = await browser.newPage({ viewport: { width: 1600, height: 1100 } });
+    page.on('pageerror', (e) => console.log('page error: ' + e.message));
+    await page.goto(address);
+    await page.waitForFunction(() => window.__tether && window.__tether.ready, null, { timeout: 60000 });
+    const waiting = await page.evaluate(() => window.__tether.health.map((r) => r.status));
+    check(waiting.length === 6 && waiting.every((s) => s === 'waiting'), 'before the run: all waiting');
+    // The run starts once the page is up: a loaded machine can take seconds to start Chromium.
+    run = start(['run', deployment, '--set', `dds.domain=${DOMAIN}`, '--restart', '--quiet',
+      '--out', runDir], 'run');
+
+    // Every chart receives data and every component is running (safe mode is a state a
+    // loaded machine may show for a few ms; lost, waiting or stopped is not).
+    await page.waitForFunction(() => {
+      const h = window.__tether;
+      return Object.keys(h.points).length === 8 && Object.values(h.points).every((n) => n > 200) &&
+        h.health.length === 6 && h.health.every((r) => r.status === 'ok' || r.status === 'safe');
+    }, null, { timeout: 40000, polling: 20 });
+    const pts = await page.evaluate(() => window.__tether.points);
+    check(Object.values(pts).every((n) => n > 200), 'all 8 charts have data: ' + JSON.stringify(pts));
+    const dom = await page.evaluate(() => [...document.querySelectorAll('.chart')].map((c) => Number(c.dataset.points)));
+    check(dom.length === 8 && dom.every((n) => n > 200), 'the DOM says so too: ' + dom.join(' '));
+
+    // The live rate, over 2 s of frames.
+    const f0 = await page.evaluate(() => [window.__tether.frames, performance.now()]);
+    await page.waitForFunction((t0) => performance.now() - t0 >= 2000, f0[1], { timeout: 5000 });
+    const f1 = await page.evaluate(() => [window.__tether.frames, performance.now()]);
+    const fps = ((f1[0] - f0[0]) * 1000) / (f1[1] - f0[1]);
+    check(fps >= 20, `live frames at ${fps.toFixed(1)} /s (>= 20)`);
+    const render = await page.evaluate(() => [...window.__tether.renderMs].sort((a, b) => a - b));
+    console.log(`render time per frame: median ${render[render.length >> 1].toFixed(1)} ms, ` +
+      `max ${render[render.length - 1].toFixed(1)} ms over ${render.length} frames`);
+    const v = await page.evaluate(() => window.__tether.last);
+    check(Number.isFinite(v['telemetry.d']) && Number.isFinite(v['imposed.d_imposed']) &&
+      Math.abs(v['telemetry.d'] - v['imposed.d_imposed']) < 0.003,
+      `measured d ${(v['telemetry.d'] * 1e3).toFixed(2)} ms vs imposed ${(v['imposed.d_imposed'] * 1e3).toFixed(2)} ms`);
+    check(Math.abs(v['master.x_m']) < 0.1 && Math.abs(v['slave.x_s']) < 0.1, 'positions in range');
+    await page.screenshot({ path: path.join(ART, 'live.png'), fullPage: true });
+
+    // Pause freezes the charts while frames keep coming; resume redraws.
+    await page.click('#pause');
+    const p0 = await page.evaluate(() => [window.__tether.frames, window.__tether.renderMs.length, document.querySelector('#chart-delay canvas').toDataURL()]);
+    await page.waitForFunction((n) => window.__tether.frames >= n + 10, p0[0], { timeout: 5000 });
+    const p1 = await page.evaluate(() => [window.__tether.frames, window.__tether.renderMs.length, document.querySelector('#chart-delay canvas').toDataURL()]);
+    check(p1[2] === p0[2], `paused: the chart did not change over ${p1[0] - p0[0]} frames`);
+    await page.click('#pause');
+    await page.waitForFunction((s) => document.querySelector('#chart-delay canvas').toDataURL() !== s, p0[2], { timeout: 5000 });
+    check(true, 'resumed: the chart moves again');
+
+    // Kill the slave: the health panel shows it lost within 1 s.
+    const slaves = childrenMatching(run.pid, 'component slave');
+    check(slaves.length === 1, `found the slave process (pid ${slaves[0]})`);
+    const killedAt = Date.now();
+    process.kill(slaves[0], 'SIGKILL');
+    await page.waitForFunction(() => {
+      const r = document.querySelector('tr[data-component="slave"]');
+      return r && r.dataset.status === 'lost';
+    }, null, { timeout: 1000, polling: 10 });
+    const lostAfter = Date.now() - killedAt;
+    check(lostAfter <= 1000, `slave shown as lost ${lostAfter} ms after kill -9 (<= 1000)`);
+    await page.screenshot({ path: path.join(ART, 'slave-lost.png'), fullPage: true });
+
+    // --restart brings it back, and the panel says so.
+    await page.waitForFunction(() => {
+      const r = document.querySelector('tr[data-component="slave"]');
+      return r && (r.dataset.status === 'ok' || r.dataset.status === 'safe');
+    }, null, { timeout: 20000, polling: 50 });
+    check(true, `slave back (restarted) ${Date.now() - killedAt} ms after the kill`);
+
+    // A longer window: a new grid, and the charts fill again.
+    await page.selectOption('#window', '60');
+    await page.waitForFunction(() => window.__tether.points.delay > 200, null, { timeout: 5000 });
+    check(true, 'window of 1 min shows data');
+    await page.screenshot({ path: path.join(ART, 'live-1min.png'), fullPage: true });
+
+    // Stop the run (cleanly: it writes its folder) and replay it.
+    run.kill('SIGTERM');
+    await until('the run to stop', async () => (await Promise.race([run.exited, new Promise((r) => setTimeout(() => r(null), 100))])), 30);
+    check(fs.existsSync(path.join(runDir, 'recording.csv')), 'the run wrote its folder');
+    const rep = start(['monitor', '--replay', runDir, '--port', '0'], 'replay');
+    await page.goto(await url(rep));
+    await page.waitForFunction(() => window.__tether && window.__tether.ready &&
+      Object.values(window.__tether.points).every((n) => n > 200), null, { timeout: 20000 });
+    const mode = await page.evaluate(() => window.__tether.mode);
+    check(mode === 'replay', 'replay shows the run folder in every chart');
+    await page.screenshot({ path: path.join(ART, 'replay.png'), fullPage: true });
+  } catch (e) {
+    if (page) {
+      await page.screenshot({ path: path.join(ART, 'failure.png'), fullPage: true }).catch(() => {});
+      const h = await page.evaluate(() => JSON.stringify({ points: window.__tether.points,
+        health: window.__tether.health, frames: window.__tether.frames,
+        transitions: window.__tether.transitions })).catch(() => '');
+      console.log('page state at failure: ' + h);
+    }
+    throw e;
+  } finally {
+    await browser.close();
+  }
+}
+
+main().then(() => 0, (e) => {
+  console.log(e.stack || String(e));
+  for (const c of children) console.log(`--- ${c.label} output ---\n${c.out.slice(-3000)}`);
+  return 1;
+}).then(async (rc) => {
+  for (const c of children) {
+    if (c.exitCode === null && c.signalCode === null) c.kill('SIGTERM');
+  }
+  for (const c of children) {
+    const r = await Promise.race([c.exited, new Promise((res) => setTimeout(() => res(null), 15000))]);
+    if (r === null) c.kill('SIGKILL');
+  }
+  console.log(rc === 0 ? 'PASS' : 'FAIL');
+  process.exit(rc);
+});
