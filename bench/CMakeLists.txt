@@ -10,3 +10,8 @@ add_executable(tether-dds-bench
   dds/components.cpp)
 target_link_libraries(tether-dds-bench PRIVATE tether_dds CLI11::CLI11)
 target_compile_definitions(tether-dds-bench PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# tether-monitor-feed: the real monitor server with synthetic 1 kHz data, driven by
+# bench/monitor/dashboard_bench.cjs (headless Chromium: page memory, server CPU).
+add_executable(tether-monitor-feed monitor/monitor_feed.cpp)
+target_link_libraries(tether-monitor-feed PRIVATE tether_monitor CLI11::CLI11)
