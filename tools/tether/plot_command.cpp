@@ -98,7 +98,8 @@ int run_plot(const PlotOptions& o) {
   g << "set datafile missing 'nan'\n"
     << "set terminal pngcairo size 900,900 font 'DejaVu Sans,9' noenhanced\n"
     << "D = " << quoted(data.string()) << "\n"
-    << "set grid lc rgb '#dddddd'\nset key box opaque\nset xlabel 't [s]'\n";
+    << "set grid lc rgb '#dddddd'\nset key box opaque\nset xlabel 't [s]'\n"
+    << "set xrange [0:" << t[n - 1] << "]\nset lmargin 10\nset rmargin 10\n";
   if (std::isfinite(diverged_at)) {
     g << "set arrow 1 from " << diverged_at << ", graph 0 to " << diverged_at
       << ", graph 1 nohead lc rgb 'red' lw 1.5\n";
