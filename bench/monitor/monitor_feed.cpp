@@ -48,11 +48,21 @@ int main(int argc, char** argv) {
     for (long k = 0; !done.load(); ++k) {
       const double t = static_cast<double>(k) / rate;
       const double d = 0.1 - 0.1 * std::cos(M_PI * t / 10) + (k % 10000 == 5000 ? 0.05 : 0.0);
-      float tel[15] = {static_cast<float>(d), static_cast<float>(t - d), static_cast<float>(t),
+      float tel[15] = {static_cast<float>(d),
+                       static_cast<float>(t - d),
+                       static_cast<float>(t),
                        static_cast<float>(1 + 0.03 * std::sin(M_PI * t / 10)),
-                       static_cast<float>(0.01 * M_PI * std::sin(M_PI * t / 10)), 1.0f,
-                       static_cast<float>(1e-4 * std::sin(7 * t)), 6, 2.5, 0.62, 0.1, 900, 7,
-                       0.97, 1};
+                       static_cast<float>(0.01 * M_PI * std::sin(M_PI * t / 10)),
+                       1.0f,
+                       static_cast<float>(1e-4 * std::sin(7 * t)),
+                       6,
+                       2.5,
+                       0.62,
+                       0.1,
+                       900,
+                       7,
+                       0.97,
+                       1};
       store.push(Stream::kTelemetry, t, tel);
       const float x = static_cast<float>(-0.05 + 0.02 * std::sin(t));
       const float ms[2] = {x, static_cast<float>(0.3 * std::sin(3 * t))};

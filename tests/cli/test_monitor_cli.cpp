@@ -41,9 +41,8 @@ class MonitorCli : public ::testing::Test {
   static void expect_rejected(const std::vector<std::string>& args, const std::string& fragment) {
     test::Tether t(args);
     EXPECT_EQ(t.wait_exit(30), 2) << t.output();
-    EXPECT_NE(t.output().find(fragment), std::string::npos)
-        << "expected '" << fragment << "' in:\n"
-        << t.output();
+    EXPECT_NE(t.output().find(fragment), std::string::npos) << "expected '" << fragment << "' in:\n"
+                                                            << t.output();
     EXPECT_EQ(t.output().find("monitor: http"), std::string::npos) << "it served anyway";
   }
   static fs::path* dir_;
@@ -107,25 +106,25 @@ TEST_F(MonitorCli, PortInUseIsNamed) {
   expect_rejected({"monitor", "--replay", (*dir_ / "good").string(), "--port", port},
                   "--port: 127.0.0.1:" + port + ": cannot listen: Address already in use");
   // Live too, and before any DDS participant exists.
-  expect_rejected({"monitor", "--deployment",
-                   std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml", "--set",
-                   "dds.domain=229", "--port", port},
-                  "--port: 127.0.0.1:" + port + ": cannot listen: Address already in use");
+  expect_rejected(
+      {"monitor", "--deployment", std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml",
+       "--set", "dds.domain=229", "--port", port},
+      "--port: 127.0.0.1:" + port + ": cannot listen: Address already in use");
   close(fd);
 }
 
 TEST_F(MonitorCli, NeitherOrBothSourcesAreRefused) {
   expect_rejected({"monitor", "--port", "0"}, "give --deployment FILE");
-  expect_rejected({"monitor", "--port", "0", "--replay", (*dir_ / "good").string(),
-                   "--deployment", std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml"},
+  expect_rejected({"monitor", "--port", "0", "--replay", (*dir_ / "good").string(), "--deployment",
+                   std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml"},
                   "not both");
 }
 
 TEST_F(MonitorCli, UnknownMonitorProfileIsNamed) {
-  expect_rejected({"monitor", "--deployment",
-                   std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml", "--set",
-                   "dds.monitor_profile=nope", "--port", "0"},
-                  "dds.monitor_profile: ");
+  expect_rejected(
+      {"monitor", "--deployment", std::string(TETHER_SOURCE_DIR) + "/deployment/paper.yaml",
+       "--set", "dds.monitor_profile=nope", "--port", "0"},
+      "dds.monitor_profile: ");
 }
 
 TEST_F(MonitorCli, PlotRefusesAMissingOrTruncatedFolder) {

@@ -49,7 +49,7 @@ TEST(Decimator, EmptyBucketsAndNaNsStayEmptyAndOutsideSamplesAreIgnored) {
   Decimator dec(0.01, 100, 3, 2);  // buckets [1.00, 1.03)
   const float a[] = {std::nanf(""), 2.0f};
   dec.add(1.005, a);
-  dec.add(0.5, a);   // before
+  dec.add(0.5, a);    // before
   dec.add(1.031, a);  // after
   EXPECT_EQ(dec.samples(), 1u);
   EXPECT_FALSE(dec.has(0, 0));
@@ -77,7 +77,7 @@ TEST(StreamRing, WrapsKeepingTheNewestAndSearchesByTime) {
   EXPECT_EQ(r.value(r.first(), 0), 150.0f);
   EXPECT_EQ(r.lower_bound(100.0), 200u);  // t = 100 is row 200
   EXPECT_EQ(r.lower_bound(100.1), 201u);
-  EXPECT_EQ(r.lower_bound(0.0), 150u);    // older than held: the first held
+  EXPECT_EQ(r.lower_bound(0.0), 150u);  // older than held: the first held
   EXPECT_EQ(r.lower_bound(1e9), 250u);
   // A repeated or older stamp (a restarted producer) is clamped, never breaks the order.
   const float v = -1;

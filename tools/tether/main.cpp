@@ -15,7 +15,8 @@
 namespace {
 
 int run(int argc, char** argv) {
-  for (const char* name : {"sim", "run", "monitor", "plot"}) spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
+  for (const char* name : {"sim", "run", "monitor", "plot"})
+    spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
 
   CLI::App app{"Tether: bilateral teleoperation over networks whose delay varies"};
   app.require_subcommand(1);

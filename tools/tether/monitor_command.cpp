@@ -57,8 +57,8 @@ int run_monitor(const MonitorOptions& o) {
     } catch (const std::exception& e) {
       const std::string what = e.what();
       const bool mon = what.find("'" + d.dds.monitor_profile + "'") != std::string::npos;
-      std::cerr << "error: " << o.deployment << ": "
-                << (mon ? "dds.monitor_profile: " : "dds: ") << what << "\n";
+      std::cerr << "error: " << o.deployment << ": " << (mon ? "dds.monitor_profile: " : "dds: ")
+                << what << "\n";
       return 2;
     }
     store = std::make_unique<monitor::MonitorStore>(monitor::live_meta(d), kHistory_s);

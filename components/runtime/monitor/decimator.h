@@ -43,7 +43,9 @@ class Decimator {
     double t_max = 0.0;
     std::uint32_t n = 0;
   };
-  const Cell& cell(std::size_t bucket, std::size_t col) const { return cells_[bucket * cols_ + col]; }
+  const Cell& cell(std::size_t bucket, std::size_t col) const {
+    return cells_[bucket * cols_ + col];
+  }
 
   double b_;
   std::int64_t k0_;

@@ -129,10 +129,20 @@ struct LiveSource::Impl {
   ~Impl() { ctx.shutdown(); }  // before the taps the readers point to go away
 
   void on_telemetry(const msg::ControllerTelemetry& m) {
-    float v[15] = {static_cast<float>(m.d()),          static_cast<float>(m.m()),
-                   static_cast<float>(m.q()),          static_cast<float>(m.qdot()),
-                   static_cast<float>(m.dd_dt()),      static_cast<float>(m.margin()),
-                   static_cast<float>(m.model_error()), 0, 0, 0, 0, 0, 0, 0,
+    float v[15] = {static_cast<float>(m.d()),
+                   static_cast<float>(m.m()),
+                   static_cast<float>(m.q()),
+                   static_cast<float>(m.qdot()),
+                   static_cast<float>(m.dd_dt()),
+                   static_cast<float>(m.margin()),
+                   static_cast<float>(m.model_error()),
+                   0,
+                   0,
+                   0,
+                   0,
+                   0,
+                   0,
+                   0,
                    static_cast<float>(m.mode())};
     for (std::size_t i = 0; i < 7; ++i) v[7 + i] = static_cast<float>(m.theta()[i]);
     store.push(Stream::kTelemetry, m.stamp(), v);

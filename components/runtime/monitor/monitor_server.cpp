@@ -54,7 +54,8 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
     svr.Get(a.path, handler);
     if (std::strcmp(a.path, "/index.html") == 0) svr.Get("/", handler);
   }
-  svr.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
+  svr.Get("/favicon.ico",
+          [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
   svr.Get("/api/meta", [im](const httplib::Request&, httplib::Response& res) {
     res.set_content(im->store.meta_json(), "application/json");
   });
@@ -72,9 +73,9 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
     }
     const std::int64_t k0 = Decimator::bucket_of(from, b);
     const std::int64_t k1 = Decimator::bucket_of(to, b);
-    const std::string body = "{\"frame\":" +
-                             im->store.frame_json(b, k0, static_cast<std::size_t>(k1 - k0 + 1)) +
-                             ",\"health\":" + im->store.health_json(monotonic_now_ns()) + "}";
+    const std::string body =
+        "{\"frame\":" + im->store.frame_json(b, k0, static_cast<std::size_t>(k1 - k0 + 1)) +
+        ",\"health\":" + im->store.health_json(monotonic_now_ns()) + "}";
     res.set_content(body, "application/json");
   });
   svr.Get("/api/stream", [this, im](const httplib::Request& req, httplib::Response& res) {
@@ -112,8 +113,8 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
             k0 = std::min(st->k_last, Decimator::bucket_of(now - 0.1, b));
           }
           const std::string msg =
-              "data: {\"seq\":" + std::to_string(st->seq++) + ",\"reset\":" +
-              (st->first ? "true" : "false") + ",\"frame\":" +
+              "data: {\"seq\":" + std::to_string(st->seq++) +
+              ",\"reset\":" + (st->first ? "true" : "false") + ",\"frame\":" +
               im->store.frame_json(b, k0, static_cast<std::size_t>(k_now - k0 + 1)) +
               ",\"health\":" + im->store.health_json(monotonic_now_ns()) + "}\n\n";
           st->first = false;

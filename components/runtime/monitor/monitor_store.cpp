@@ -30,7 +30,7 @@ void append_string(std::string& out, const std::string& s) {
 
 }  // namespace
 
-const std::array<const char*, 6> kComponents = {"operator", "master",     "slave",
+const std::array<const char*, 6> kComponents = {"operator",    "master",     "slave",
                                                 "environment", "controller", "relay"};
 
 const std::vector<std::string>& stream_columns(Stream s) {
@@ -203,8 +203,8 @@ std::string MonitorStore::health_json(std::int64_t now_ns) const {
            ",\"safe_episodes\":" + std::to_string(s.safe_episodes) + ",\"max_input_age_ms\":";
     append_number(out, s.max_input_age_ms);
     out += ",\"last_heard_ms\":";
-    append_number(out, s.data_seen ? static_cast<double>(now_ns - s.last_heard_ns) * 1e-6
-                                   : std::nan(""));
+    append_number(
+        out, s.data_seen ? static_cast<double>(now_ns - s.last_heard_ns) * 1e-6 : std::nan(""));
     out += '}';
   }
   out += ']';

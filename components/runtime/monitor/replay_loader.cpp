@@ -86,9 +86,10 @@ RunRecording load_run_folder(const std::string& run_dir) {
     for (std::size_t i = 0; std::getline(hs, cell, ','); ++i) col[cell] = i;
   }
   const std::vector<std::string> need = {
-      "t",     "x_m",    "x_s",    "x_t",    "f_h",      "f_e",    "fh_star", "d",
-      "m",     "q",      "dq_dt",  "dd_dt",  "delay_margin", "delay_model_error", "tau1",
-      "tau2",  "theta1", "theta2", "theta3", "theta4",   "theta5", "theta6",  "theta7", "active"};
+      "t",      "x_m",    "x_s",    "x_t",    "f_h",    "f_e",          "fh_star",
+      "d",      "m",      "q",      "dq_dt",  "dd_dt",  "delay_margin", "delay_model_error",
+      "tau1",   "tau2",   "theta1", "theta2", "theta3", "theta4",       "theta5",
+      "theta6", "theta7", "active"};
   std::vector<std::size_t> idx;
   for (const auto& c : need) {
     const auto it = col.find(c);
@@ -180,11 +181,20 @@ std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
   const double* tau1 = v[static_cast<std::size_t>(k1)].data();
   const double* tau2 = v[static_cast<std::size_t>(k2)].data();
   for (std::size_t i = 0; i < n; ++i) {
-    const float tel[15] = {at("d", i),      at("m", i),      at("q", i),
-                           at("dq_dt", i),  at("dd_dt", i),  at("delay_margin", i),
-                           at("delay_model_error", i),       at("theta1", i),
-                           at("theta2", i), at("theta3", i), at("theta4", i),
-                           at("theta5", i), at("theta6", i), at("theta7", i),
+    const float tel[15] = {at("d", i),
+                           at("m", i),
+                           at("q", i),
+                           at("dq_dt", i),
+                           at("dd_dt", i),
+                           at("delay_margin", i),
+                           at("delay_model_error", i),
+                           at("theta1", i),
+                           at("theta2", i),
+                           at("theta3", i),
+                           at("theta4", i),
+                           at("theta5", i),
+                           at("theta6", i),
+                           at("theta7", i),
                            at("active", i)};
     store->push(Stream::kTelemetry, t[i], tel);
     const float ms[2] = {at("x_m", i), at("f_h", i)};
@@ -205,11 +215,12 @@ std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
     s.replay_verdict = exit.empty() ? "sim" : (exit == "exit 0" ? "stopped" : "lost");
     s.health_seen = !exit.empty();
     s.state = 4;
-    s.deadline_misses =
-        static_cast<std::uint64_t>(std::atof(json_member(summary, kComponents[c], "deadline_misses").c_str()));
-    s.safe_episodes =
-        static_cast<std::uint64_t>(std::atof(json_member(summary, kComponents[c], "safe_episodes").c_str()));
-    s.max_input_age_ms = std::atof(json_member(summary, kComponents[c], "max_input_age_ms").c_str());
+    s.deadline_misses = static_cast<std::uint64_t>(
+        std::atof(json_member(summary, kComponents[c], "deadline_misses").c_str()));
+    s.safe_episodes = static_cast<std::uint64_t>(
+        std::atof(json_member(summary, kComponents[c], "safe_episodes").c_str()));
+    s.max_input_age_ms =
+        std::atof(json_member(summary, kComponents[c], "max_input_age_ms").c_str());
     store->set_replay_verdict(c, s);
   }
   return store;

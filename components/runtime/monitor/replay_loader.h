@@ -26,7 +26,7 @@ class ReplayError : public std::runtime_error {
 struct RunRecording {
   runtime::Deployment deployment;
   std::string summary;
-  std::vector<std::string> names;          // the columns read, in this order
+  std::vector<std::string> names;            // the columns read, in this order
   std::vector<std::vector<double>> columns;  // one per name, one value per row
   const std::vector<double>& col(const std::string& name) const;
   std::size_t rows() const { return columns.empty() ? 0 : columns[0].size(); }
