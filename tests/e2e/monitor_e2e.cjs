@@ -92,8 +92,10 @@ async function main() {
     const waiting = await page.evaluate(() => window.__tether.health.map((r) => r.status));
     check(waiting.length === 6 && waiting.every((s) => s === 'waiting'), 'before the run: all waiting');
     // The run starts once the page is up: a loaded machine can take seconds to start Chromium.
-    run = start(['run', deployment, '--set', `dds.domain=${DOMAIN}`, '--restart', '--quiet',
-      '--out', runDir], 'run');
+    // Long enough for a slow machine to get through every check (it is stopped at the end);
+    // past the paper's 40 s the operator holds 1.5 N against the wall.
+    run = start(['run', deployment, '--set', `dds.domain=${DOMAIN}`, '--set', 'duration_s=180',
+      '--restart', '--quiet', '--out', runDir], 'run');
 
     // Every chart receives data and every component is running (safe mode is a state a
     // loaded machine may show for a few ms; lost, waiting or stopped is not).
@@ -109,7 +111,7 @@ async function main() {
 
     // The live rate, over 2 s of frames.
     const f0 = await page.evaluate(() => [window.__tether.frames, performance.now()]);
-    await page.waitForFunction((t0) => performance.now() - t0 >= 2000, f0[1], { timeout: 5000 });
+    await page.waitForFunction((t0) => performance.now() - t0 >= 2000, f0[1], { timeout: 20000 });
     const f1 = await page.evaluate(() => [window.__tether.frames, performance.now()]);
     const fps = ((f1[0] - f0[0]) * 1000) / (f1[1] - f0[1]);
     check(fps >= 20, `live frames at ${fps.toFixed(1)} /s (>= 20)`);
@@ -126,11 +128,11 @@ async function main() {
     // Pause freezes the charts while frames keep coming; resume redraws.
     await page.click('#pause');
     const p0 = await page.evaluate(() => [window.__tether.frames, window.__tether.renderMs.length, document.querySelector('#chart-delay canvas').toDataURL()]);
-    await page.waitForFunction((n) => window.__tether.frames >= n + 10, p0[0], { timeout: 5000 });
+    await page.waitForFunction((n) => window.__tether.frames >= n + 10, p0[0], { timeout: 20000 });
     const p1 = await page.evaluate(() => [window.__tether.frames, window.__tether.renderMs.length, document.querySelector('#chart-delay canvas').toDataURL()]);
     check(p1[2] === p0[2], `paused: the chart did not change over ${p1[0] - p0[0]} frames`);
     await page.click('#pause');
-    await page.waitForFunction((s) => document.querySelector('#chart-delay canvas').toDataURL() !== s, p0[2], { timeout: 5000 });
+    await page.waitForFunction((s) => document.querySelector('#chart-delay canvas').toDataURL() !== s, p0[2], { timeout: 20000 });
     check(true, 'resumed: the chart moves again');
 
     // Kill the slave: the health panel shows it lost within 1 s.
@@ -155,7 +157,7 @@ async function main() {
 
     // A longer window: a new grid, and the charts fill again.
     await page.selectOption('#window', '60');
-    await page.waitForFunction(() => window.__tether.points.delay > 200, null, { timeout: 5000 });
+    await page.waitForFunction(() => window.__tether.points.delay > 200, null, { timeout: 20000 });
     check(true, 'window of 1 min shows data');
     await page.screenshot({ path: path.join(ART, 'live-1min.png'), fullPage: true });
 

@@ -135,6 +135,9 @@ int ComponentApp::run() {
   loop_max_late_ms_ = static_cast<double>(loop.max_late_ns()) * 1e-6;
   const std::string stats = finish(run_dir_ + "/" + name_ + ".csv");
   publish_health(HealthState::kStopped, static_cast<double>(k) * period_s());
+  // The last health sample says "stopped": let it reach its readers (the monitor among them)
+  // before the participant goes, or they would see a clean exit as a lost component.
+  health_->wait_acked(0.2);
   {
     std::ofstream js(run_dir_ + "/" + name_ + ".json");
     js << "{\n  \"component\": \"" << name_ << "\",\n  \"pid\": " << getpid()

@@ -43,6 +43,12 @@ class Writer {
   }
   int matched() const { return status_.matched.load(); }
   std::uint64_t written() const { return written_; }
+  // Reliable writers: waits (bounded) until every matched reader acknowledged what was
+  // written, so a last sample written just before leaving is not lost with the participant.
+  void wait_acked(double seconds) {
+    eprosima::fastrtps::Duration_t d(seconds);
+    writer_->wait_for_acknowledgments(d);
+  }
 
  private:
   WriterStatus status_;
