@@ -106,24 +106,38 @@ TEST(MonitorStore, TenMinutesAt1kHzIntoAPixelWideFrameKeepsTheSpike) {
   EXPECT_NE(pair.find("0.75"), std::string::npos) << pair;
 }
 
-TEST(MonitorStore, ComponentSilentLongerThanTheBoundIsLost) {
+TEST(MonitorStore, ComponentSilentWhileOthersSpeakIsLost) {
   RunMeta meta;
   meta.lost_after_s = 0.3;
+  meta.all_silent_s = 3.0;
   MonitorStore store(meta, 1.0);
   EXPECT_EQ(store.status_of(2, 0), "waiting");
-  store.heard(2, 1'000'000'000);
-  store.set_alive(2, 1, false);
+  const std::int64_t s = 1'000'000'000;
   ComponentStatus h;
   h.state = 2;
-  store.set_health(2, h);
-  EXPECT_EQ(store.status_of(2, 1'100'000'000), "ok");
-  EXPECT_EQ(store.status_of(2, 1'400'000'000), "lost");  // 400 ms of silence
-  store.heard(2, 1'400'000'000);
-  store.set_alive(2, 0, true);  // the writer's liveliness lease ran out
-  EXPECT_EQ(store.status_of(2, 1'400'000'000), "lost");
+  for (std::size_t c : {1u, 2u}) {
+    store.heard(c, s);
+    store.set_alive(c, 1, false);
+    store.set_health(c, h);
+  }
+  EXPECT_EQ(store.status_of(2, s + s / 10), "ok");
+  // The master speaks on, the slave has been silent for 400 ms: lost.
+  store.heard(1, s + 4 * s / 10);
+  EXPECT_EQ(store.status_of(2, s + 4 * s / 10), "lost");
+  EXPECT_EQ(store.status_of(1, s + 4 * s / 10), "ok");
+  // Both silent for 2 s (the monitor was descheduled): neither is lost...
+  store.heard(2, s + 4 * s / 10);
+  EXPECT_EQ(store.status_of(2, s + 24 * s / 10), "ok");
+  // ...until nothing was heard for 3 s.
+  EXPECT_EQ(store.status_of(2, s + 35 * s / 10), "lost");
+  // The writer's liveliness lease ran out: lost at once.
+  store.heard(2, s + 35 * s / 10);
+  store.heard(1, s + 35 * s / 10);
+  store.set_alive(2, 0, true);
+  EXPECT_EQ(store.status_of(2, s + 35 * s / 10), "lost");
   h.state = 4;
   store.set_health(2, h);
-  EXPECT_EQ(store.status_of(2, 1'400'000'000), "stopped");
+  EXPECT_EQ(store.status_of(2, s + 35 * s / 10), "stopped");
 }
 
 }  // namespace

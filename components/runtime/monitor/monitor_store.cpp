@@ -181,8 +181,16 @@ std::string MonitorStore::status_of(std::size_t c, std::int64_t now_ns) const {
   if (!s.replay_verdict.empty()) return s.replay_verdict;
   if (!s.health_seen && !s.data_seen) return "waiting";
   if (s.health_seen && s.state == 4) return "stopped";
+  // Silence is measured against the newest sample from any component, not against the
+  // clock: when the monitor itself is descheduled every stream stalls alike, and that is not
+  // a component being lost. Everyone silent for long (the run died) is lost all the same.
+  std::int64_t newest = 0;
+  for (const auto& h : health_) newest = std::max(newest, h.last_heard_ns);
+  const double behind_s = s.data_seen ? static_cast<double>(newest - s.last_heard_ns) * 1e-9 : 0;
   const double silent_s = s.data_seen ? static_cast<double>(now_ns - s.last_heard_ns) * 1e-9 : 0;
-  if (s.alive == 0 || silent_s > meta_.lost_after_s) return "lost";
+  if (s.alive == 0 || behind_s > meta_.lost_after_s || silent_s > meta_.all_silent_s) {
+    return "lost";
+  }
   if (!s.data_seen) return state_name(s.state);
   if (s.health_seen && s.state == 3) return "safe";
   return "ok";

@@ -53,7 +53,10 @@ struct RunMeta {
   std::array<double, 7> theta_min{};
   std::array<double, 7> theta_max{};
   int domain = 0;
-  double lost_after_s = 0.3;  // silence after which a component shows as lost
+  // A component heard nothing from for this long while others were heard shows as lost...
+  double lost_after_s = 0.3;
+  // ...and so does every component when nothing at all was heard for this long.
+  double all_silent_s = 3.0;
 };
 
 class MonitorStore {
