@@ -49,6 +49,8 @@ const hook = {
 };
 window.__tether = hook;
 hook.renderNow = () => render();
+// The bucket values of one series ("stream.column"), in slot order: pairwise comparable.
+hook.column = (key) => (ring && ring.cols.get(key) ? Array.from(ring.cols.get(key)) : []);
 
 let meta = null;
 let windowS = 10;
@@ -268,6 +270,8 @@ let fpsSince = performance.now();
 
 function onFrame(msg) {
   hook.frames++;
+  hook.seq = msg.seq;
+  hook.sent = msg.sent;  // the server's clock when it sent the frame [s]
   fpsCount++;
   const now = performance.now();
   if (now - fpsSince >= 1000) {
