@@ -14,8 +14,10 @@ add_executable(tether-unit-tests
   unit/test_delay_profile.cpp
   unit/test_rtt_trace_file.cpp
   unit/test_topology.cpp
+  unit/test_monitor_decimator.cpp
 )
-target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime GTest::gtest_main)
+target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime tether_monitor
+                      GTest::gtest_main)
 target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-unit-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
@@ -37,13 +39,15 @@ target_sources(tether-scenario-tests PRIVATE
 
 # Allocation counting replaces the global operator new: it gets a binary of its own.
 add_executable(tether-allocation-tests unit/test_no_allocation.cpp)
-target_link_libraries(tether-allocation-tests PRIVATE tether_runtime GTest::gtest_main)
+target_link_libraries(tether-allocation-tests PRIVATE tether_runtime tether_monitor
+                      GTest::gtest_main)
 target_include_directories(tether-allocation-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-allocation-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-allocation-tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user runs it.
-add_executable(tether-cli-tests cli/test_sim_cli.cpp cli/test_run_cli.cpp cli/test_deploy_cli.cpp)
+add_executable(tether-cli-tests cli/test_sim_cli.cpp cli/test_run_cli.cpp cli/test_deploy_cli.cpp
+               cli/test_monitor_cli.cpp)
 target_link_libraries(tether-cli-tests PRIVATE GTest::gtest_main)
 target_include_directories(tether-cli-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(tether-cli-tests tether)
@@ -83,3 +87,12 @@ add_executable(tether-qos-tests unit/test_qos_profiles.cpp unit/test_clock_offse
 target_link_libraries(tether-qos-tests PRIVATE tether_dds tether_launch GTest::gtest_main)
 target_compile_definitions(tether-qos-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-qos-tests DISCOVERY_TIMEOUT 60)
+
+# End to end in headless Chromium (Debian's chromium, driven by playwright-core from the
+# dashboard's npm packages): `tether run` + `tether monitor` + the page. Screenshots in
+# build/test-artifacts/monitor/. Exit 77 (no Chromium) is a skip, said so in the output.
+add_test(NAME e2e.MonitorInChromium
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/monitor_e2e.cjs)
+set_tests_properties(e2e.MonitorInChromium PROPERTIES
+  RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77
+  ENVIRONMENT "TETHER_BIN=$<TARGET_FILE:tether>;TETHER_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/monitor;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules;DOMAIN=221")

@@ -40,3 +40,4 @@ add_library(tether_launch
   launch/merge.cpp
 )
 target_link_libraries(tether_launch PUBLIC tether_runtime)
+add_subdirectory(monitor)
