@@ -20,14 +20,29 @@ void OperatorParams::validate() const {
               "knot times must increase strictly (previous " + to_text(intent[i - 1].t) + ")");
     }
   }
+  require_non_negative(repeat_s, "repeat_s");
+  if (repeat_s > 0.0) {
+    require(intent.front().t == 0.0, "intent[0]", intent.front().t,
+            "must be at t = 0 when the intent repeats (repeat_s)");
+    require(intent.back().t <= repeat_s, "repeat_s", repeat_s,
+            "must be >= the last knot's time (" + to_text(intent.back().t) + " s)");
+    require(intent.back().value == intent.front().value, "repeat_s", repeat_s,
+            "needs the last knot's force (" + to_text(intent.back().value) +
+                " N) equal to the first's (" + to_text(intent.front().value) +
+                " N), or each cycle starts with a jump");
+  }
 }
 
 Operator::Operator(const OperatorParams& params) : params_(params), profile_(params.intent) {
   params_.validate();
 }
 
+double Operator::cycle_time(double t) const {
+  return params_.repeat_s > 0.0 ? std::fmod(t, params_.repeat_s) : t;
+}
+
 OperatorSample Operator::step(double t) const {
-  const model::ValueRate f = profile_.at(t);
+  const model::ValueRate f = profile_.at(cycle_time(t));
   return {t, f.value, f.rate, params_.arm};
 }
 

@@ -12,14 +12,19 @@ namespace tether {
 struct OperatorParams {
   model::Impedance arm{0.35, 5.0, 5.0};
   std::vector<model::Knot> intent;  // f_h* knots [s, N], strictly increasing in t
-  void validate() const;            // throws ParamError
+  // > 0: the intent repeats with this period (free-motion and contact cycles for a long soak).
+  // The first knot must be at t = 0 and the last at or before repeat_s with the same force, so
+  // a cycle joins the next without a jump.
+  double repeat_s = 0.0;
+  void validate() const;  // throws ParamError
 };
 
 class Operator {
  public:
   explicit Operator(const OperatorParams& params);
   OperatorSample step(double t) const;
-  double intent_at(double t) const { return profile_.at(t).value; }
+  double intent_at(double t) const { return profile_.at(cycle_time(t)).value; }
+  double cycle_time(double t) const;
 
  private:
   OperatorParams params_;

@@ -11,9 +11,17 @@ void RelayParams::validate() const {
   require(tau1 != nullptr, "tau1", "none", "needs a delay profile");
   require(tau2 != nullptr, "tau2", "none", "needs a delay profile");
   require(capacity >= 16, "capacity", capacity, "must be >= 16");
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    try {
+      faults[i].validate();
+    } catch (const ParamError& e) {
+      throw ParamError("faults[" + std::to_string(i) + "]." + e.key(), e.what());
+    }
+  }
 }
 
-Relay::Relay(const RelayParams& params) : params_(params) {
+Relay::Relay(const RelayParams& params)
+    : params_(params), faults_(params.faults, params.fault_seed) {
   params_.validate();
   for (auto& q : queue_) q.resize(params_.capacity);
   due_.resize(params_.capacity);
@@ -37,6 +45,20 @@ void Relay::hold(RelayChannel ch, Held h) {
   const std::size_t i = index(ch);
   h.egress = model::KnownDelay::arrival(profile(ch), h.ingress);
   h.seq = seq_[i]++;
+  if (faults_.empty()) {
+    push(i, h);
+    return;
+  }
+  double copy_egress = h.egress;
+  const int copies = faults_.apply(ch, h.ingress, h.egress, copy_egress);
+  if (copies >= 1) push(i, h);
+  if (copies == 2) {
+    h.egress = copy_egress;
+    push(i, h);
+  }
+}
+
+void Relay::push(std::size_t i, const Held& h) {
   if (size_[i] == queue_[i].size()) {
     // Full: drop the oldest, which is the first to be late anyway.
     std::move(queue_[i].begin() + 1, queue_[i].begin() + static_cast<long>(size_[i]),

@@ -12,14 +12,17 @@
 
 #include "common/samples.h"
 #include "model/delay_profile.h"
+#include "relay/relay_faults.h"
 
 namespace tether {
 
 struct RelayParams {
   std::shared_ptr<const model::DelayProfile> tau1;  // command path
   std::shared_ptr<const model::DelayProfile> tau2;  // measurement path
-  std::size_t capacity = 8192;  // samples held per channel (>= max delay / period)
-  void validate() const;        // throws ParamError
+  std::size_t capacity = 8192;     // samples held per channel (>= max delay / period)
+  std::vector<RelayFault> faults;  // injected on schedule (relay_faults.h)
+  std::uint64_t fault_seed = 1;
+  void validate() const;  // throws ParamError
 };
 
 class Relay {
@@ -42,6 +45,7 @@ class Relay {
   double imposed(RelayChannel ch, double t) const;
   std::uint64_t forwarded(RelayChannel ch) const { return forwarded_[index(ch)]; }
   std::uint64_t overflowed() const { return overflowed_; }
+  const FaultCounters& fault_counters() const { return faults_.counters(); }
 
  private:
   struct Held {
@@ -54,10 +58,12 @@ class Relay {
   static std::size_t index(RelayChannel ch) { return static_cast<std::size_t>(ch); }
   const model::DelayProfile& profile(RelayChannel ch) const;
   void hold(RelayChannel ch, Held h);
+  void push(std::size_t i, const Held& h);
   // Moves the due entries of a channel to due_ (sorted by egress) and compacts the queue.
   std::size_t collect_due(RelayChannel ch, double now);
 
   RelayParams params_;
+  FaultInjector faults_;
   std::array<std::vector<Held>, kRelayChannels> queue_;
   std::array<std::size_t, kRelayChannels> size_{};
   std::vector<Held> due_;

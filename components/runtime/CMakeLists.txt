@@ -2,6 +2,7 @@
 add_library(tether_runtime
   yaml_reader.cpp
   deployment_loader.cpp
+  relay_fault_loader.cpp
   deployment_dds.cpp
   rtt_trace_file.cpp
   recorder.cpp

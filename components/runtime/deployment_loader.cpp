@@ -1,5 +1,6 @@
 #include "runtime/deployment_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "model/known_delay.h"
 #include "model/raised_cosine.h"
 #include "runtime/deployment_dds.h"
+#include "runtime/relay_fault_loader.h"
 #include "runtime/rtt_trace_file.h"
 
 namespace tether::runtime {
@@ -274,6 +276,7 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
       d.operator_params.intent.push_back(
           {as_number(src, knots[i][0], k), as_number(src, knots[i][1], k)});
     }
+    d.operator_params.repeat_s = m.number_or("repeat_s", 0.0);
     m.finish();
     try {
       d.operator_params.validate();
@@ -300,6 +303,14 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
   }
   const MapReader relay = top.map("relay");
   const Split split = parse_split(relay, base);
+  d.relay.faults = parse_relay_faults(relay, "faults", d.duration_s);
+  {
+    const double seed = relay.number_or("fault_seed", 1.0);
+    if (!(seed >= 0.0 && seed == std::floor(seed) && seed < 9.0e15)) {
+      relay.fail("fault_seed", "must be a whole number >= 0 (got " + to_text(seed) + ")");
+    }
+    d.relay.fault_seed = static_cast<std::uint64_t>(seed);
+  }
   relay.finish();
   d.relay.tau1 = split.tau1;
   d.relay.tau2 = split.tau2;
@@ -308,9 +319,17 @@ Deployment load_deployment(const std::string& path, const std::vector<std::strin
                 d.period_s, false);
   check_profile(relay, relay.has("round_trip") ? "round_trip" : "tau2", *split.tau2, d.duration_s,
                 d.period_s, false);
-  const double max_rt =
-      model::sample_extremes(*split.tau1, 0.0, d.duration_s, d.period_s).max_value +
-      model::sample_extremes(*split.tau2, 0.0, d.duration_s, d.period_s).max_value;
+  double max_rt = model::sample_extremes(*split.tau1, 0.0, d.duration_s, d.period_s).max_value +
+                  model::sample_extremes(*split.tau2, 0.0, d.duration_s, d.period_s).max_value;
+  // Faults hold samples longer: the queues and the controller's ring must cover that too.
+  {
+    double factor = 1.0, extra = 0.0;
+    for (const RelayFault& f : d.relay.faults) {
+      if (f.kind == FaultKind::kSpike) factor = std::max(factor, f.factor);
+      extra = std::max({extra, f.peak_s, f.by_s, f.after_s});
+    }
+    max_rt = max_rt * factor + 2.0 * extra;
+  }
   d.relay.capacity =
       std::max<std::size_t>(64, static_cast<std::size_t>(std::ceil(max_rt / d.period_s)) * 2 + 64);
   validate_at(relay, d.relay);

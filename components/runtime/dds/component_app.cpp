@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <thread>
 
 namespace tether::dds {
 
@@ -109,6 +110,20 @@ int ComponentApp::run() {
   say("READY");
   std::int64_t epoch = 0;
   if (!wait_for_start(epoch)) return 3;
+  // The launcher may send commands during the run (a soak's faults). A thread of its own
+  // blocks on stdin, so the loop never reads a pipe; it ends with the process.
+  std::thread([log = log_] {
+    std::string line;
+    while (std::getline(std::cin, line)) {
+      if (line.rfind("MUTE ", 0) == 0) {
+        const double s = std::atof(line.c_str() + 5);
+        if (s > 0.0) {
+          mute_until_ns().store(monotonic_ns() + static_cast<std::int64_t>(s * 1e9));
+          log->warn("muted for {:.3f} s: publishing nothing, staying alive", s);
+        }
+      }
+    }
+  }).detach();
 
   set_minimal_timer_slack();
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_s() * 1e9));
@@ -145,8 +160,13 @@ int ComponentApp::run() {
        << ",\n  \"samples_out\": " << samples_out_
        << ",\n  \"max_input_age_ms\": " << max_input_age_s_ * 1e3
        << ",\n  \"loop_missed_periods\": " << loop_missed_
-       << ",\n  \"loop_max_late_ms\": " << loop_max_late_ms_ << (stats.empty() ? "" : ",\n")
-       << stats << "\n}\n";
+       << ",\n  \"loop_max_late_ms\": " << loop_max_late_ms_ << ",\n  \"topic_deadline_misses\": {";
+    const auto& readers = reader_registry();
+    for (std::size_t i = 0; i < readers.size(); ++i) {
+      js << (i ? ", " : "") << "\"" << readers[i].first
+         << "\": " << readers[i].second->deadline_misses.load();
+    }
+    js << "}" << (stats.empty() ? "" : ",\n") << stats << "\n}\n";
   }
   say("DONE");
   return 0;

@@ -43,7 +43,9 @@ ControllerApp::ControllerApp(const runtime::Deployment& d, const std::string& ru
               "theta7",
               "y1",
               "y2",
-              "sample_stamp"},
+              "sample_stamp",
+              "age_master_ms",
+              "age_slave_ms"},
              ticks()) {}
 
 bool ControllerApp::matched() const {
@@ -68,8 +70,10 @@ const char* ControllerApp::unsafe_reason() const {
 
 void ControllerApp::tick(long k, double t) {
   const double Ts = deployment().period_s;
-  const bool fm = master_delayed_.take() == ReadResult::kNewData;
-  const bool fs = slave_delayed_.take() == ReadResult::kNewData;
+  // A measurement older than one already taken (reordered on the way) is never used.
+  const auto stamp = [](const tether_msgs::DeviceState& s) { return s.stamp(); };
+  const bool fm = master_delayed_.take_newest(stamp, older_states_) == ReadResult::kNewData;
+  const bool fs = slave_delayed_.take_newest(stamp, older_states_) == ReadResult::kNewData;
   const bool rm = master_raw_.take() == ReadResult::kNewData;
   const bool rs = slave_raw_.take() == ReadResult::kNewData;
   // Lost liveliness holds until the device speaks again: a fresh sample proves it alive even
@@ -166,7 +170,9 @@ void ControllerApp::tick(long k, double t) {
                         tm.theta(6),
                         tm.y(0),
                         tm.y(1),
-                        tm.sample_stamp};
+                        tm.sample_stamp,
+                        ages_[0].age_s() * 1e3,
+                        ages_[1].age_s() * 1e3};
     std::copy(std::begin(v), std::end(v), r);
   }
 }
@@ -178,7 +184,8 @@ std::string ControllerApp::finish(const std::string& csv) {
   }
   safe_episodes_ = safe_.episodes();
   table_.write_csv(csv);
-  return std::string("  \"diverged\": ") + (diverged_ ? "true" : "false");
+  return std::string("  \"diverged\": ") + (diverged_ ? "true" : "false") +
+         ",\n  \"older_states_refused\": " + std::to_string(older_states_);
 }
 
 }  // namespace tether::dds

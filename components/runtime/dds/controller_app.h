@@ -47,6 +47,7 @@ class ControllerApp final : public ComponentApp {
   std::uint64_t master_missed_seen_ = 0;
   std::uint64_t slave_missed_seen_ = 0;
   double safe_since_ = 0.0;
+  std::uint64_t older_states_ = 0;  // measurements refused as older than one taken
   Table table_;
 };
 

@@ -11,7 +11,7 @@ DeviceHost::DeviceHost(const runtime::Deployment& d, const std::string& name,
       health_in_(ctx(), topic("health"), event()),
       state_out_(ctx(), topic(state_role), periodic()),
       safe_(logger()),
-      table_({"k", "t", "x", "v", "force", "command_seq", "safe"}, ticks()) {}
+      table_({"k", "t", "x", "v", "force", "command_seq", "safe", "command_age_ms"}, ticks()) {}
 
 bool DeviceHost::matched_base() const {
   return commands_.status().matched > 0 && state_out_.matched() > 0;
@@ -19,7 +19,10 @@ bool DeviceHost::matched_base() const {
 
 std::size_t DeviceHost::take_inputs(double t, DeliveredCommand* out) {
   std::size_t n = 0;
-  const bool fresh = commands_.take() == ReadResult::kNewData;
+  // Only the newest command: one that is older than a command already taken (reordered or
+  // duplicated on the way) is refused here, before it can reach the physics.
+  const bool fresh = commands_.take_newest([](const tether_msgs::Command& c) { return c.seq(); },
+                                           older_) == ReadResult::kNewData;
   if (fresh) {
     count_in();
     // The relay says when the network delivered it; the physics applies it from then.
@@ -56,15 +59,17 @@ void DeviceHost::publish(long k, double t, const DeviceSample& s) {
     r[4] = s.force;
     r[5] = static_cast<double>(s.command_seq);
     r[6] = safe_.safe() ? 1.0 : 0.0;
+    r[7] = command_age_.seen() ? command_age_.age_s() * 1e3 : 0.0;
   }
 }
 
-std::string DeviceHost::finish_base(const std::string& csv) {
+std::string DeviceHost::finish_base(const std::string& csv, std::uint64_t rejected) {
   deadline_misses_ = commands_.status().deadline_misses.load();
   liveliness_lost_ = commands_.status().liveliness_lost.load();
   safe_episodes_ = safe_.episodes();
   table_.write_csv(csv);
-  return "";
+  return "  \"older_commands_refused\": " + std::to_string(older_) +
+         ",\n  \"rejected_out_of_order\": " + std::to_string(rejected);
 }
 
 MasterApp::MasterApp(const runtime::Deployment& d, const std::string& run_dir)

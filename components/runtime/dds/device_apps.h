@@ -25,7 +25,8 @@ class DeviceHost : public ComponentApp {
   bool is_safe() const override { return safe_.safe(); }
   bool matched_base() const;
   void publish(long k, double t, const DeviceSample& s);
-  std::string finish_base(const std::string& csv);
+  // rejected: commands the device's integrator refused as older than the one in force.
+  std::string finish_base(const std::string& csv, std::uint64_t rejected);
 
   CommandReader commands_;
   HealthReader health_in_;
@@ -36,6 +37,7 @@ class DeviceHost : public ComponentApp {
   bool controller_safe_ = false;
   bool late_ = false;
   std::uint64_t missed_seen_ = 0;
+  std::uint64_t older_ = 0;  // commands refused as older than one already taken
   Table table_;
 };
 
@@ -46,7 +48,9 @@ class MasterApp final : public DeviceHost {
  private:
   bool matched() const override { return matched_base() && op_in_.status().matched > 0; }
   void tick(long k, double t) override;
-  std::string finish(const std::string& csv) override { return finish_base(csv); }
+  std::string finish(const std::string& csv) override {
+    return finish_base(csv, device_.integrator().rejected_out_of_order());
+  }
 
   MasterDevice device_;
   Reader<tether_msgs::OperatorForce, tether_msgs::OperatorForcePubSubType> op_in_;
@@ -60,7 +64,9 @@ class SlaveApp final : public DeviceHost {
  private:
   bool matched() const override { return matched_base() && env_in_.status().matched > 0; }
   void tick(long k, double t) override;
-  std::string finish(const std::string& csv) override { return finish_base(csv); }
+  std::string finish(const std::string& csv) override {
+    return finish_base(csv, device_.integrator().rejected_out_of_order());
+  }
 
   SlaveDevice device_;
   Reader<tether_msgs::EnvironmentForce, tether_msgs::EnvironmentForcePubSubType> env_in_;

@@ -10,15 +10,34 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <time.h>
+
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "runtime/dds/dds_context.h"
 
 namespace tether::dds {
 
 enum class ReadResult { kNoData, kOldData, kNewData };
+
+// A process hosts one component: while muted (a soak's "stops publishing but stays alive"
+// fault, sent by the launcher) none of its writers sends anything. CLOCK_MONOTONIC ns.
+inline std::atomic<std::int64_t>& mute_until_ns() {
+  static std::atomic<std::int64_t> until{0};
+  return until;
+}
+inline bool muted_now() {
+  const std::int64_t until = mute_until_ns().load(std::memory_order_relaxed);
+  if (until == 0) return false;
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec < until;
+}
 
 class WriterStatus : public fdds::DataWriterListener {
  public:
@@ -38,6 +57,7 @@ class Writer {
     if (!writer_) throw DdsError("cannot create writer on " + topic + " with profile " + profile);
   }
   bool write(T& sample) {
+    if (muted_now()) return false;
     ++written_;
     return writer_->write(&sample);
   }
@@ -70,10 +90,25 @@ class ReaderStatus : public fdds::DataReaderListener {
   std::atomic<std::uint64_t> liveliness_lost{0};
 };
 
+// Every reader of this process with its topic, for the per-topic counts in <name>.json.
+inline std::vector<std::pair<std::string, const ReaderStatus*>>& reader_registry() {
+  static std::vector<std::pair<std::string, const ReaderStatus*>> readers;
+  return readers;
+}
+
 template <class T, class PubSubType>
 class Reader {
  public:
+  ~Reader() {
+    auto& r = reader_registry();
+    r.erase(
+        std::remove_if(r.begin(), r.end(), [this](const auto& e) { return e.second == &status_; }),
+        r.end());
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
   Reader(DdsContext& ctx, const std::string& topic, const std::string& profile) : topic_(topic) {
+    reader_registry().emplace_back(topic, &status_);
     fdds::Topic* t = ctx.topic(topic, fdds::TypeSupport(new PubSubType()));
     fdds::StatusMask mask = fdds::StatusMask::subscription_matched();
     mask << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::liveliness_changed();
@@ -95,6 +130,27 @@ class Reader {
       has_ = true;
       return ReadResult::kNewData;
     }
+    return has_ ? ReadResult::kOldData : ReadResult::kNoData;
+  }
+  // Takes everything queued and keeps the sample with the greatest key(sample), counting in
+  // `older` those not newer than the one held: a sample older than one already seen is never
+  // returned. kNewData only when something newer arrived.
+  template <class Key>
+  ReadResult take_newest(const Key& key, std::uint64_t& older) {
+    bool got = false;
+    fdds::SampleInfo info;
+    while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++received_;
+      if (has_ && !(key(scratch_) > key(latest_))) {
+        ++older;
+        continue;
+      }
+      latest_ = scratch_;
+      has_ = true;
+      got = true;
+    }
+    if (got) return ReadResult::kNewData;
     return has_ ? ReadResult::kOldData : ReadResult::kNoData;
   }
   // Takes every queued sample, calling f on each in arrival order (the relay needs all).

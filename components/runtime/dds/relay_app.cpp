@@ -101,8 +101,16 @@ std::string RelayApp::finish(const std::string& csv) {
   }
   deadline_misses_ += command_in_.status().deadline_misses.load();
   table_.write_csv(csv);
+  const FaultCounters& f = relay_.fault_counters();
   return "  \"late\": " + std::to_string(late_) +
-         ",\n  \"overflowed\": " + std::to_string(relay_.overflowed());
+         ",\n  \"overflowed\": " + std::to_string(relay_.overflowed()) +
+         ",\n  \"faults\": {\"lost\": " + std::to_string(f.lost) +
+         ", \"burst_lost\": " + std::to_string(f.burst_lost) +
+         ", \"duplicated\": " + std::to_string(f.duplicated) +
+         ", \"reordered\": " + std::to_string(f.reordered) +
+         ", \"spiked\": " + std::to_string(f.spiked) +
+         ", \"fast_fall\": " + std::to_string(f.fast_fall) +
+         ", \"blacked_out\": " + std::to_string(f.blacked_out) + "}";
 }
 
 }  // namespace tether::dds
