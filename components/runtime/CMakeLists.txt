@@ -30,3 +30,8 @@ target_link_libraries(tether_dds PUBLIC tether_runtime tether_idl)
 # The launcher of `tether run`: processes, the protocol, merging their tables.
 add_library(tether_launch launch/child_process.cpp launch/launcher.cpp launch/merge.cpp)
 target_link_libraries(tether_launch PUBLIC tether_runtime)
+
+# `tether soak`: a spec, faults on schedule, the live view and the report.
+add_library(tether_soak soak/soak_spec.cpp soak/soak_monitor.cpp soak/live_view.cpp
+  soak/soak_csv.cpp soak/soak_evaluate.cpp soak/soak_report.cpp soak/svg_plot.cpp)
+target_link_libraries(tether_soak PUBLIC tether_runtime tether_dds tether_launch)

@@ -6,6 +6,7 @@
 
 #include "dds_commands.h"
 #include "sim_command.h"
+#include "soak_command.h"
 
 #include <unistd.h>
 
@@ -14,7 +15,7 @@
 namespace {
 
 int run(int argc, char** argv) {
-  for (const char* name : {"sim", "run"}) spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
+  for (const char* name : {"sim", "run", "soak"}) spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
 
   CLI::App app{"Tether: bilateral teleoperation over networks whose delay varies"};
   app.require_subcommand(1);
@@ -59,7 +60,34 @@ int run(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   comp_cmd->add_option("--run-dir", comp.run_dir, "Folder for its table and stats")->required();
 
+  tether::cli::SoakOptions soak;
+  double soak_duration = 0.0;
+  CLI::App* soak_cmd = app.add_subcommand(
+      "soak",
+      "Run a soak spec: its deployment distributed for its duration, faults injected on "
+      "schedule, constraints checked; writes soak-report.json/.md and plots (exit 0 only if "
+      "every constraint holds)");
+  soak_cmd->add_option("SPEC", soak.spec, "Soak spec YAML file")->required();
+  soak_cmd->add_option("--duration", soak_duration, "Override the spec's duration_s [s]")
+      ->check(CLI::PositiveNumber);
+  soak_cmd->add_option("--out", soak.out,
+                       "Soak folder to write (default runs/soak-<name>-<UTC>); with --check, "
+                       "where to write the report (default: that folder)");
+  soak_cmd->add_option("--check", soak.check,
+                       "Evaluate a finished soak's folder against SPEC again; runs nothing");
+  soak_cmd->add_option("--set", soak.overrides,
+                       "Override a spec key by its dotted path, e.g. "
+                       "--set constraints.input_age_p99_ms=2")
+      ->type_name("KEY=VALUE");
+
   CLI11_PARSE(app, argc, argv);
+  if (soak_cmd->parsed()) {
+    if (soak_duration > 0.0) soak.duration = soak_duration;
+    char self[PATH_MAX] = {};
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    return tether::cli::run_soak(soak,
+                                 n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv[0]);
+  }
   if (sim_cmd->parsed()) return tether::cli::run_sim(sim);
   if (run_cmd->parsed()) {
     char self[PATH_MAX] = {};

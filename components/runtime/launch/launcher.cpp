@@ -102,6 +102,38 @@ void remove_domain_ports(int domain) {
   }
 }
 
+class ChildrenControl final : public RunControl {
+ public:
+  explicit ChildrenControl(Children& cs) : cs_(cs) {}
+  bool kill(const std::string& name, int sig) override {
+    ChildProcess* c = find(name);
+    if (!c || !c->running()) return false;
+    c->signal(sig);
+    return true;
+  }
+  bool send(const std::string& name, const std::string& line) override {
+    ChildProcess* c = find(name);
+    return c && c->running() && c->send(line);
+  }
+  pid_t pid(const std::string& name) const override {
+    const ChildProcess* c = find(name);
+    return c && c->running() ? c->pid() : -1;
+  }
+  int restarts(const std::string& name) const override {
+    const ChildProcess* c = find(name);
+    return c ? c->restarts : 0;
+  }
+
+ private:
+  ChildProcess* find(const std::string& name) const {
+    for (auto& c : cs_) {
+      if (c->name() == name) return c.get();
+    }
+    return nullptr;
+  }
+  Children& cs_;
+};
+
 }  // namespace
 
 int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
@@ -171,7 +203,9 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   std::vector<std::string> deaths;
   const std::int64_t deadline = epoch + static_cast<std::int64_t>((d.duration_s + 15.0) * 1e9);
   std::size_t done = 0;
+  ChildrenControl control(cs);
   while (done < cs.size()) {
+    if (o.hooks.on_tick) o.hooks.on_tick(static_cast<double>(now_ns() - epoch) * 1e-9, control);
     for (auto& [c, line] : poll_lines(cs, 5)) {
       if (line == "DONE") ++done;
       if (line.rfind("DIVERGED", 0) == 0 && !diverged) {

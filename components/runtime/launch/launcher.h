@@ -3,12 +3,34 @@
 // duration and stops everything cleanly; then it writes the same run folder as `tether sim`.
 #pragma once
 
+#include <sys/types.h>
+
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "runtime/deployment.h"
 
 namespace tether::launch {
+
+// What a hook may do to the running components (a soak's faults). Valid inside the hook.
+class RunControl {
+ public:
+  virtual ~RunControl() = default;
+  // Signals a running component; false if it is not running. A component killed this way
+  // is restarted when LaunchOptions::restart is set.
+  virtual bool kill(const std::string& name, int sig) = 0;
+  // One line on its stdin (the line protocol of component_app.h, e.g. "MUTE 0.5").
+  virtual bool send(const std::string& name, const std::string& line) = 0;
+  virtual pid_t pid(const std::string& name) const = 0;  // -1 when not running
+  virtual int restarts(const std::string& name) const = 0;
+};
+
+struct LaunchHooks {
+  // Called from the run loop (about every 5 ms) from START until the components are done,
+  // with t the time since the common epoch [s].
+  std::function<void(double t, RunControl&)> on_tick;
+};
 
 struct LaunchOptions {
   std::string self_exe;    // the tether binary, to start `tether component NAME`
@@ -18,6 +40,7 @@ struct LaunchOptions {
   std::string out;       // empty: runs/<deployment>-<UTC>
   bool restart = false;  // restart a component that dies (otherwise the run fails)
   bool quiet = false;
+  LaunchHooks hooks;
 };
 
 // The six components, in start order.

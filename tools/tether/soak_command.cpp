@@ -1,0 +1,121 @@
+#include "soak_command.h"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "runtime/dds/component_app.h"
+#include "runtime/deployment_loader.h"
+#include "runtime/launch/launcher.h"
+#include "runtime/run_folder.h"
+#include "runtime/soak/live_view.h"
+#include "runtime/soak/soak_monitor.h"
+#include "runtime/soak/soak_result.h"
+#include "runtime/soak/soak_spec.h"
+
+namespace tether::cli {
+namespace fs = std::filesystem;
+namespace {
+
+// The verdict on the terminal: one line per constraint, the failed ones named.
+int verdict(const soak::SoakResult& r, const std::string& out) {
+  for (const soak::Check& c : r.checks) {
+    std::cout << (c.pass ? "  pass  " : "  FAIL  ") << c.name << ": " << c.measured << " "
+              << c.unit;
+    if (!c.unit.empty()) std::cout << " (limit " << c.limit << " " << c.unit << ")";
+    std::cout << "\n";
+  }
+  for (const soak::FaultOutcome& f : r.faults) {
+    std::cout << (f.pass ? "  pass  " : "  FAIL  ") << "fault at " << f.fired_at_s
+              << " s: " << f.fault.describe() << ": recovery " << f.recovery_s << " s (bound "
+              << f.fault.recover_within_s << " s)" << (f.note.empty() ? "" : "; " + f.note)
+              << "\n";
+  }
+  std::cout << "soak report: " << out << "/soak-report.md\n";
+  if (r.pass) {
+    std::cout << "soak: PASS\n";
+    return 0;
+  }
+  std::string names;
+  for (const auto& n : r.failed) names += (names.empty() ? "" : ", ") + n;
+  std::cerr << "error: soak failed: " << names << "\n";
+  return 1;
+}
+
+}  // namespace
+
+int run_soak(const SoakOptions& o, const std::string& self_exe) {
+  soak::SoakSpec spec;
+  runtime::Deployment d;
+  try {
+    spec = soak::load_soak_spec(o.spec, o.overrides, o.duration);
+    d = runtime::load_deployment(spec.deployment, soak::deployment_overrides(spec));
+    dds::check_profiles(dds::profiles_of(d));
+  } catch (const runtime::DeploymentError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const dds::DdsError& e) {
+    std::cerr << "error: " << spec.deployment << ": " << e.what() << "\n";
+    return 2;
+  }
+  if (!o.check.empty()) {
+    try {
+      const soak::SoakResult r = soak::evaluate(spec, o.check);
+      const std::string out = o.out.empty() ? o.check : o.out;
+      soak::write_report(spec, r, out);
+      return verdict(r, out);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << o.check << ": " << e.what() << "\n";
+      return 2;
+    }
+  }
+  const std::string dir =
+      o.out.empty() ? runtime::RunFolder::default_path("soak-" + spec.name) : o.out;
+  if (fs::exists(dir)) {
+    std::cerr << "error: " << dir << ": already exists (a soak never overwrites one)\n";
+    return 2;
+  }
+  try {
+    fs::create_directories(dir);
+    {
+      std::ofstream y(dir + "/soak.yaml");
+      runtime::Source src;
+      y << "# " << spec.name << ": the soak spec as run, with every --set applied.\n"
+        << runtime::load_tree(o.spec, o.overrides, src) << "\n";
+    }
+    soak::LiveView live(d);
+    soak::SoakMonitor monitor(spec, dir, &live);
+    launch::LaunchOptions lo;
+    lo.self_exe = self_exe;
+    lo.deployment = spec.deployment;
+    lo.overrides = soak::deployment_overrides(spec);
+    {
+      runtime::Source src;
+      std::ostringstream os;
+      os << runtime::load_tree(spec.deployment, lo.overrides, src);
+      lo.resolved_yaml = os.str();
+    }
+    lo.out = dir + "/run";
+    lo.restart = true;  // a scheduled kill is followed by its restart; others are counted
+    lo.quiet = true;
+    lo.hooks.on_tick = [&monitor](double t, launch::RunControl& c) { monitor.on_tick(t, c); };
+    const int rc = launch::run_distributed(d, lo);
+    monitor.close();
+    if (!fs::exists(dir + "/run/summary.json")) {
+      std::cerr << "error: the run did not complete (exit " << rc << ")\n";
+      return 1;
+    }
+    const soak::SoakResult r = soak::evaluate(spec, dir);
+    soak::write_report(spec, r, dir);
+    const int v = verdict(r, dir);
+    return rc == 0 ? v : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace tether::cli
