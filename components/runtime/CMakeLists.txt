@@ -28,7 +28,8 @@ add_library(tether_dds
 target_link_libraries(tether_dds PUBLIC tether_runtime tether_idl)
 
 # The launcher of `tether run`: processes, the protocol, merging their tables.
-add_library(tether_launch launch/child_process.cpp launch/launcher.cpp launch/merge.cpp)
+add_library(tether_launch launch/child_process.cpp launch/launcher.cpp launch/merge.cpp
+  launch/table_recovery.cpp)
 target_link_libraries(tether_launch PUBLIC tether_runtime)
 
 # `tether soak`: a spec, faults on schedule, the live view and the report.

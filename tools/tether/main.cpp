@@ -15,7 +15,8 @@
 namespace {
 
 int run(int argc, char** argv) {
-  for (const char* name : {"sim", "run", "soak"}) spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
+  for (const char* name : {"sim", "run", "soak"})
+    spdlog::stderr_color_mt(name)->set_pattern("[%n] %l: %v");
 
   CLI::App app{"Tether: bilateral teleoperation over networks whose delay varies"};
   app.require_subcommand(1);
@@ -75,9 +76,10 @@ int run(int argc, char** argv) {
                        "where to write the report (default: that folder)");
   soak_cmd->add_option("--check", soak.check,
                        "Evaluate a finished soak's folder against SPEC again; runs nothing");
-  soak_cmd->add_option("--set", soak.overrides,
-                       "Override a spec key by its dotted path, e.g. "
-                       "--set constraints.input_age_p99_ms=2")
+  soak_cmd
+      ->add_option("--set", soak.overrides,
+                   "Override a spec key by its dotted path, e.g. "
+                   "--set constraints.input_age_p99_ms=2")
       ->type_name("KEY=VALUE");
 
   CLI11_PARSE(app, argc, argv);

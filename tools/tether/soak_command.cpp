@@ -31,8 +31,7 @@ int verdict(const soak::SoakResult& r, const std::string& out) {
   for (const soak::FaultOutcome& f : r.faults) {
     std::cout << (f.pass ? "  pass  " : "  FAIL  ") << "fault at " << f.fired_at_s
               << " s: " << f.fault.describe() << ": recovery " << f.recovery_s << " s (bound "
-              << f.fault.recover_within_s << " s)" << (f.note.empty() ? "" : "; " + f.note)
-              << "\n";
+              << f.fault.recover_within_s << " s)" << (f.note.empty() ? "" : "; " + f.note) << "\n";
   }
   std::cout << "soak report: " << out << "/soak-report.md\n";
   if (r.pass) {

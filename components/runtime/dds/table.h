@@ -1,6 +1,17 @@
 // A preallocated table of doubles, one row per tick, written to CSV after the run: the loop
 // only stores numbers, it never formats or touches a file.
+//
+// When a backing prefix is set (ComponentApp does, per process), the rows live in a shared
+// file mapping, <prefix>.rows with the column names in <prefix>.cols. A process killed with
+// -9 never writes its CSV, but what it stored is in the page cache and survives it: the
+// launcher turns such leftovers back into rows (launch/table_recovery.h). A clean finish
+// writes the CSV and removes them. The mapping is fully allocated and populated up front, so
+// the loop never faults a page in and the RSS does not creep as the run goes on.
 #pragma once
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <string>
@@ -10,13 +21,34 @@ namespace tether::dds {
 
 class Table {
  public:
+  // Rows of a table created after this go to <prefix>.rows (empty: plain memory).
+  static std::string& backing_prefix() {
+    static std::string prefix;
+    return prefix;
+  }
+
   Table(std::vector<std::string> columns, long rows)
-      : columns_(std::move(columns)), data_(columns_.size() * static_cast<std::size_t>(rows + 1)) {}
+      : columns_(std::move(columns)),
+        stride_(columns_.size() + 1),
+        n_(stride_ * static_cast<std::size_t>(rows + 1)) {
+    if (!backing_prefix().empty()) map(backing_prefix());
+    if (!data_) {
+      heap_.assign(n_, 0.0);
+      data_ = heap_.data();
+    }
+  }
+  ~Table() {
+    if (mapped_) munmap(data_, n_ * sizeof(double));
+  }
+  Table(const Table&) = delete;
+  Table& operator=(const Table&) = delete;
+
   double* row(long k) {
-    const std::size_t at = columns_.size() * static_cast<std::size_t>(k);
-    if (at + columns_.size() > data_.size()) return nullptr;
+    const std::size_t at = stride_ * static_cast<std::size_t>(k);
+    if (k < 0 || at + stride_ > n_) return nullptr;
     if (k + 1 > used_) used_ = k + 1;
     if (k < first_) first_ = k;
+    data_[at + stride_ - 1] = 1.0;  // the row was written (hidden column)
     return &data_[at];
   }
   bool write_csv(const std::string& path) const {
@@ -28,17 +60,53 @@ class Table {
     std::fprintf(f, "\n");
     for (long k = first_; k < used_; ++k) {
       for (std::size_t c = 0; c < columns_.size(); ++c) {
-        std::fprintf(f, "%s%.10g", c ? "," : "",
-                     data_[columns_.size() * static_cast<std::size_t>(k) + c]);
+        std::fprintf(f, "%s%.10g", c ? "," : "", data_[stride_ * static_cast<std::size_t>(k) + c]);
       }
       std::fprintf(f, "\n");
     }
-    return std::fclose(f) == 0;
+    const bool ok = std::fclose(f) == 0;
+    if (ok && mapped_) {
+      unlink((file_ + ".rows").c_str());
+      unlink((file_ + ".cols").c_str());
+    }
+    return ok;
   }
 
  private:
+  void map(const std::string& prefix) {
+    static int count = 0;
+    file_ = prefix + (count++ ? "." + std::to_string(count) : "");
+    const std::size_t bytes = n_ * sizeof(double);
+    const int fd = open((file_ + ".rows").c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) return;
+    if (posix_fallocate(fd, 0, static_cast<off_t>(bytes)) == 0) {
+      void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, fd, 0);
+      if (p != MAP_FAILED) {
+        data_ = static_cast<double*>(p);
+        mapped_ = true;
+      }
+    }
+    close(fd);
+    if (!mapped_) {
+      unlink((file_ + ".rows").c_str());
+      return;
+    }
+    if (std::FILE* c = std::fopen((file_ + ".cols").c_str(), "w")) {
+      for (std::size_t i = 0; i < columns_.size(); ++i) {
+        std::fprintf(c, "%s%s", i ? "," : "", columns_[i].c_str());
+      }
+      std::fprintf(c, "\n");
+      std::fclose(c);
+    }
+  }
+
   std::vector<std::string> columns_;
-  std::vector<double> data_;
+  std::size_t stride_;
+  std::size_t n_;
+  std::vector<double> heap_;
+  double* data_ = nullptr;
+  bool mapped_ = false;
+  std::string file_;
   long used_ = 0;
   long first_ = 1L << 62;  // a restarted component records from the tick it joined at
 };

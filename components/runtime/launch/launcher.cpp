@@ -16,6 +16,7 @@
 
 #include "runtime/launch/child_process.h"
 #include "runtime/launch/merge.h"
+#include "runtime/launch/table_recovery.h"
 #include "runtime/run_folder.h"
 
 namespace tether::launch {
@@ -267,6 +268,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
 
   runtime::SimResult r;
   try {
+    recover_tables(dir);  // what killed processes had recorded
     r = merge_run(d, dir);
   } catch (const std::exception& e) {
     if (deaths.empty()) deaths.push_back(e.what());

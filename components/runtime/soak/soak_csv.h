@@ -10,7 +10,7 @@ namespace tether::soak {
 
 struct Columns {
   std::vector<std::string> names;
-  std::vector<std::vector<double>> values;  // values[i] is column names[i]
+  std::vector<std::vector<double>> values;     // values[i] is column names[i]
   std::vector<std::vector<std::string>> text;  // the same for text columns
   std::size_t rows = 0;
   const std::vector<double>& operator[](const std::string& name) const;

@@ -20,6 +20,9 @@ const char* const kNames[6] = {"relay", "environment", "slave", "master", "opera
 struct PerTick {
   std::vector<std::vector<double>> cols;
   std::vector<char> present;
+  std::size_t first = 0;  // its first row: before it, nothing is known
+  // Down at k: no row although it had started (a killed component until its restart).
+  bool down(std::size_t k) const { return k >= first && !present[k]; }
 };
 
 PerTick per_tick(const std::string& path, const std::vector<std::string>& cols, std::size_t n) {
@@ -30,11 +33,13 @@ PerTick per_tick(const std::string& path, const std::vector<std::string>& cols, 
   p.cols.assign(cols.size(), std::vector<double>(n, kNaN));
   p.present.assign(n, 0);
   const auto& k = c["k"];
+  p.first = c.rows ? static_cast<std::size_t>(std::max(0L, std::lround(k[0]))) : n;
   for (std::size_t r = 0; r < c.rows; ++r) {
     const long kk = std::lround(k[r]);
     if (kk < 0 || static_cast<std::size_t>(kk) >= n) continue;
     p.present[static_cast<std::size_t>(kk)] = 1;
-    for (std::size_t i = 0; i < cols.size(); ++i) p.cols[i][static_cast<std::size_t>(kk)] = c[cols[i]][r];
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      p.cols[i][static_cast<std::size_t>(kk)] = c[cols[i]][r];
   }
   return p;
 }
@@ -56,7 +61,8 @@ Histogram histogram(const std::string& name, const std::string& unit, const std:
   h.counts.assign(h.edges.size(), 0);
   for (double x : v) {
     const auto it = std::upper_bound(h.edges.begin(), h.edges.end(), x);
-    const std::size_t i = it == h.edges.begin() ? 0 : static_cast<std::size_t>(it - h.edges.begin()) - 1;
+    const std::size_t i =
+        it == h.edges.begin() ? 0 : static_cast<std::size_t>(it - h.edges.begin()) - 1;
     ++h.counts[i];
     h.max = std::max(h.max, x);
   }
@@ -110,12 +116,14 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   const auto n = static_cast<std::size_t>(std::llround(spec.duration_s / period)) + 1;
   r.ticks = n;
 
-  const PerTick ctl = per_tick(r.run_dir + "/controller.csv",
-                               {"safe", "f_cs", "f_cm", "d", "delay_model_error", "active",
-                                "age_master_ms", "age_slave_ms"},
-                               n);
-  const PerTick mas = per_tick(r.run_dir + "/master.csv", {"safe", "command_seq", "command_age_ms", "x"}, n);
-  const PerTick sla = per_tick(r.run_dir + "/slave.csv", {"safe", "command_seq", "command_age_ms", "x"}, n);
+  const PerTick ctl = per_tick(
+      r.run_dir + "/controller.csv",
+      {"safe", "f_cs", "f_cm", "d", "delay_model_error", "active", "age_master_ms", "age_slave_ms"},
+      n);
+  const PerTick mas =
+      per_tick(r.run_dir + "/master.csv", {"safe", "command_seq", "command_age_ms", "x"}, n);
+  const PerTick sla =
+      per_tick(r.run_dir + "/slave.csv", {"safe", "command_seq", "command_age_ms", "x"}, n);
   const PerTick rel = per_tick(r.run_dir + "/relay.csv", {"tau1"}, n);
   const PerTick opr = per_tick(r.run_dir + "/operator.csv", {"fh_star"}, n);
 
@@ -123,8 +131,7 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   std::vector<char> unsafe(n, 0);
   std::vector<double> worst_age(n, kNaN), track(n, kNaN), rtt(n, kNaN), dme(n, kNaN);
   for (std::size_t k = 0; k < n; ++k) {
-    const bool down = !ctl.present[k] || !mas.present[k] || !sla.present[k] || !rel.present[k] ||
-                      !opr.present[k];
+    const bool down = ctl.down(k) || mas.down(k) || sla.down(k) || rel.down(k) || opr.down(k);
     unsafe[k] = down || ctl.cols[0][k] > 0.5 || mas.cols[0][k] > 0.5 || sla.cols[0][k] > 0.5;
     double a = kNaN;
     for (double x : {ctl.cols[6][k], ctl.cols[7][k], mas.cols[2][k], sla.cols[2][k]}) {
@@ -176,11 +183,20 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
     }
     const double end = std::max(f.end_s(), o.fired_at_s + f.duration_s);
     const double limit = end + f.recover_within_s;
+    // An episode belongs to the latest fault that fired before it began.
+    double next_fault = 1e300;
+    for (std::size_t j = i + 1; j < spec.faults.size(); ++j) {
+      const auto it = fired.find(j);
+      const double tj = spec.faults[j].site != FaultSite::kRelay && it != fired.end()
+                            ? it->second.first
+                            : spec.faults[j].at_s;
+      next_fault = std::min(next_fault, tj);
+    }
     o.recovered_at_s = end;
     bool ongoing = false;
     for (const auto& [a, b] : episodes) {
       const double ta = static_cast<double>(a) * period, tb = static_cast<double>(b) * period;
-      if (tb < o.fired_at_s || ta > limit) continue;
+      if (tb < o.fired_at_s || ta > limit || ta >= next_fault) continue;
       if (!o.engaged) o.engaged_at_s = std::max(ta, o.fired_at_s);
       o.engaged = true;
       o.recovered_at_s = std::max(o.recovered_at_s, tb);
@@ -189,12 +205,17 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
     o.recovery_s = std::max(0.0, o.recovered_at_s - end);
     o.pass = o.applied && !ongoing && o.recovery_s <= f.recover_within_s &&
              (o.engaged || !f.expect_safe);
-    if (!o.applied) o.note = "not applied: the component was not running";
-    else if (f.expect_safe && !o.engaged) o.note = "safe mode expected, not engaged";
-    else if (ongoing || o.recovery_s > f.recover_within_s) o.note = "did not recover within the bound";
-    else if (!o.engaged) o.note = "no input grew older than dds.max_input_age_s: no safe mode needed";
+    if (!o.applied)
+      o.note = "not applied: the component was not running";
+    else if (f.expect_safe && !o.engaged)
+      o.note = "safe mode expected, not engaged";
+    else if (ongoing || o.recovery_s > f.recover_within_s)
+      o.note = "did not recover within the bound";
+    else if (!o.engaged)
+      o.note = "no input grew older than dds.max_input_age_s: no safe mode needed";
     const auto from = static_cast<std::size_t>(std::max(0.0, o.fired_at_s / period));
-    const auto to = std::min(n, static_cast<std::size_t>((std::max(end, o.recovered_at_s) + 0.1) / period));
+    const auto to =
+        std::min(n, static_cast<std::size_t>((std::max(end, o.recovered_at_s) + 0.1) / period));
     for (std::size_t k = from; k < to; ++k) in_fault[k] = 1;
     r.faults.push_back(o);
   }
@@ -210,10 +231,12 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
     if (std::isfinite(dme[k]) && !in_fault[k]) dme_ok.push_back(dme[k]);
     if (std::isfinite(rtt[k])) rtt_all.push_back(rtt[k]);
   }
-  std::vector<double> age_edges = {0, 0.5, 1, 1.5, 2, 3, 4, 5, 6, 8, 10, 15, 20, 50, 100, 200, 500, 1000, 2000, 5000};
+  std::vector<double> age_edges = {0,  0.5, 1,  1.5, 2,   3,   4,   5,    6,    8,
+                                   10, 15,  20, 50,  100, 200, 500, 1000, 2000, 5000};
   std::vector<double> rtt_edges;
   for (int i = 0; i <= 60; ++i) rtt_edges.push_back(i * 10.0);
-  r.histograms.push_back(histogram("input age (worst input per tick, all ticks)", "ms", age_all, age_edges));
+  r.histograms.push_back(
+      histogram("input age (worst input per tick, all ticks)", "ms", age_all, age_edges));
   r.histograms.push_back(histogram("input age outside faults", "ms", age_ok, age_edges));
   r.histograms.push_back(histogram("measured round-trip latency d", "ms", rtt_all, rtt_edges));
   r.series.push_back(decimate("|x_m - x_s|", "mm", period, [&] {
@@ -230,26 +253,35 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   {
     const bool diverged = get("diverged") > 0.5;
     r.checks.push_back({"bounded", !diverged, diverged ? 1.0 : 0.0, 0.0, "",
-                        diverged ? "diverged at " + std::to_string(get("diverged_at_s")) + " s" : "never diverged"});
+                        diverged ? "diverged at " + std::to_string(get("diverged_at_s")) + " s"
+                                 : "never diverged"});
     std::size_t nan = 0, out_of_order = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      if (ctl.present[k] && !(std::isfinite(ctl.cols[1][k]) && std::isfinite(ctl.cols[2][k]))) ++nan;
+      if (ctl.present[k] && !(std::isfinite(ctl.cols[1][k]) && std::isfinite(ctl.cols[2][k])))
+        ++nan;
       for (const PerTick* dev : {&mas, &sla}) {
-        if (k > 0 && dev->present[k] && dev->present[k - 1] && dev->cols[1][k] < dev->cols[1][k - 1]) ++out_of_order;
+        if (k > 0 && dev->present[k] && dev->present[k - 1] &&
+            dev->cols[1][k] < dev->cols[1][k - 1])
+          ++out_of_order;
       }
     }
     r.checks.push_back({"no_nan_command", nan == 0, static_cast<double>(nan), 0.0, "ticks",
                         "controller commands f_cs, f_cm finite at every tick"});
-    r.checks.push_back({"in_order", out_of_order == 0, static_cast<double>(out_of_order), 0.0, "ticks",
+    r.checks.push_back({"in_order", out_of_order == 0, static_cast<double>(out_of_order), 0.0,
+                        "ticks",
                         "the command in force at each device never went back in sequence"});
     std::string crashed;
     for (const char* name : kNames) {
-      const std::string e = str.count(std::string("components.") + name + ".exit") ? str.at(std::string("components.") + name + ".exit") : "?";
-      if (e != "exit 0") crashed += std::string(crashed.empty() ? "" : ", ") + name + " (" + e + ")";
+      const std::string e = str.count(std::string("components.") + name + ".exit")
+                                ? str.at(std::string("components.") + name + ".exit")
+                                : "?";
+      if (e != "exit 0")
+        crashed += std::string(crashed.empty() ? "" : ", ") + name + " (" + e + ")";
     }
     const bool failed = get("failed") > 0.5;
-    r.checks.push_back({"no_crash", crashed.empty() && !failed, crashed.empty() && !failed ? 0.0 : 1.0, 0.0, "",
-                        crashed.empty() ? "every component ended with exit 0" : "ended badly: " + crashed});
+    r.checks.push_back(
+        {"no_crash", crashed.empty() && !failed, crashed.empty() && !failed ? 0.0 : 1.0, 0.0, "",
+         crashed.empty() ? "every component ended with exit 0" : "ended badly: " + crashed});
     std::size_t bad = 0;
     for (const auto& o : r.faults) bad += o.pass ? 0 : 1;
     r.checks.push_back({"fault_recovery", bad == 0, static_cast<double>(bad), 0.0, "faults",
@@ -268,20 +300,24 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
     cf.deadline_misses = static_cast<std::uint64_t>(std::max(0.0, get(p + "deadline_misses")));
     cf.exit = str.count(p + "exit") ? str.at(p + "exit") : "?";
     for (const auto& o : r.faults) {
-      if (o.fault.site == FaultSite::kKill && o.fault.component == name && o.applied) ++cf.scheduled_restarts;
+      if (o.fault.site == FaultSite::kKill && o.fault.component == name && o.applied)
+        ++cf.scheduled_restarts;
     }
     for (const auto& [k, v] : json_numbers(read_text(r.run_dir + "/" + name + ".json"))) {
-      if (k.rfind("topic_deadline_misses.", 0) == 0) topics[k.substr(22)] += static_cast<std::uint64_t>(v);
+      if (k.rfind("topic_deadline_misses.", 0) == 0)
+        topics[k.substr(22)] += static_cast<std::uint64_t>(v);
     }
     r.components.push_back(cf);
   }
   r.topic_misses.assign(topics.begin(), topics.end());
   // RSS per incarnation (pid): growth from the end of its warm-up to its last sample.
   {
-    const Columns s = read_columns(dir + "/soak-samples.csv", {"t_s", "pid", "rss_mb", "cpu_s"}, {"component"});
+    const Columns s =
+        read_columns(dir + "/soak-samples.csv", {"t_s", "pid", "rss_mb", "cpu_s"}, {"component"});
     std::map<std::pair<std::string, int>, std::vector<std::pair<double, double>>> inc;
     for (std::size_t i = 0; i < s.rows; ++i) {
-      inc[{s.str("component")[i], static_cast<int>(s["pid"][i])}].emplace_back(s["t_s"][i], s["rss_mb"][i]);
+      inc[{s.str("component")[i], static_cast<int>(s["pid"][i])}].emplace_back(s["t_s"][i],
+                                                                               s["rss_mb"][i]);
     }
     for (auto& cf : r.components) {
       Series rs;
@@ -295,7 +331,8 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
           rs.v.push_back(v);
         }
         const double from = pts.front().first + spec.rss_warmup_s;
-        const auto w = std::find_if(pts.begin(), pts.end(), [from](const auto& p) { return p.first >= from; });
+        const auto w =
+            std::find_if(pts.begin(), pts.end(), [from](const auto& p) { return p.first >= from; });
         if (w == pts.end()) continue;  // shorter than its warm-up
         const double g = pts.back().second - w->second;
         if (!any || g > cf.rss_growth_mb) {
@@ -318,16 +355,28 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
       }
     }
     if (c.deadline_misses_max)
-      r.checks.push_back(check("deadline_misses.max_per_topic", static_cast<double>(wm), *c.deadline_misses_max, "misses", "worst topic " + worst));
+      r.checks.push_back(check("deadline_misses.max_per_topic", static_cast<double>(wm),
+                               *c.deadline_misses_max, "misses", "worst topic " + worst));
     if (c.deadline_misses_max_percent) {
       const double pct = 100.0 * static_cast<double>(wm) / static_cast<double>(n);
-      r.checks.push_back(check("deadline_misses.max_percent", pct, *c.deadline_misses_max_percent, "%", "worst topic " + worst + ", of its " + std::to_string(n) + " samples"));
+      r.checks.push_back(
+          check("deadline_misses.max_percent", pct, *c.deadline_misses_max_percent, "%",
+                "worst topic " + worst + ", of its " + std::to_string(n) + " samples"));
     }
   }
-  if (c.input_age_p99_ms) r.checks.push_back(check("input_age_p99_ms", quantile(age_ok, 0.99), *c.input_age_p99_ms, "ms", "worst input per tick, " + out_note));
-  if (c.delay_model_error_p99_ms) r.checks.push_back(check("delay_model_error_p99_ms", quantile(dme_ok, 0.99), *c.delay_model_error_p99_ms, "ms", "|measured m - model|, " + out_note));
-  const auto track_check = [&](const char* name, const char* key, const std::optional<double>& lim) {
-    if (lim) r.checks.push_back(check(std::string("tracking.") + name, get(std::string("metrics.") + key), *lim, "m", "summary.json metrics, every recorded tick from metrics_from_s"));
+  if (c.input_age_p99_ms)
+    r.checks.push_back(check("input_age_p99_ms", quantile(age_ok, 0.99), *c.input_age_p99_ms, "ms",
+                             "worst input per tick, " + out_note));
+  if (c.delay_model_error_p99_ms)
+    r.checks.push_back(check("delay_model_error_p99_ms", quantile(dme_ok, 0.99),
+                             *c.delay_model_error_p99_ms, "ms",
+                             "|measured m - model|, " + out_note));
+  const auto track_check = [&](const char* name, const char* key,
+                               const std::optional<double>& lim) {
+    if (lim)
+      r.checks.push_back(check(std::string("tracking.") + name, get(std::string("metrics.") + key),
+                               *lim, "m",
+                               "summary.json metrics, every recorded tick from metrics_from_s"));
   };
   track_check("rms_xm_minus_xs_m", "rms_xm_minus_xs_m", c.rms_xm_minus_xs_m);
   track_check("max_xm_minus_xs_m", "max_xm_minus_xs_m", c.max_xm_minus_xs_m);
@@ -341,7 +390,8 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
       if (u != 0) who += (who.empty() ? "" : ", ") + cf.name + " " + std::to_string(u);
       extra += std::abs(u);
     }
-    r.checks.push_back({"no_unscheduled_restarts", extra == 0, static_cast<double>(extra), 0.0, "restarts", who.empty() ? "every restart was a scheduled kill" : who});
+    r.checks.push_back({"no_unscheduled_restarts", extra == 0, static_cast<double>(extra), 0.0,
+                        "restarts", who.empty() ? "every restart was a scheduled kill" : who});
   }
   if (c.rss_growth_mb) {
     double worst = 0.0;
@@ -352,12 +402,16 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
         who = cf.name;
       }
     }
-    r.checks.push_back(check("rss_growth_mb", worst, *c.rss_growth_mb, "MB", "worst component " + who + ", from " + std::to_string(spec.rss_warmup_s) + " s after its start"));
+    r.checks.push_back(check("rss_growth_mb", worst, *c.rss_growth_mb, "MB",
+                             "worst component " + who + ", from " +
+                                 std::to_string(spec.rss_warmup_s) + " s after its start"));
   }
   if (c.cpu_cores) {
     double cpu = 0.0;
     for (const auto& cf : r.components) cpu += std::isfinite(cf.cpu_s) ? cf.cpu_s : 0.0;
-    r.checks.push_back(check("cpu_cores", cpu / r.wall_time_s, *c.cpu_cores, "cores", std::to_string(cpu) + " CPU s over " + std::to_string(r.wall_time_s) + " s wall"));
+    r.checks.push_back(
+        check("cpu_cores", cpu / r.wall_time_s, *c.cpu_cores, "cores",
+              std::to_string(cpu) + " CPU s over " + std::to_string(r.wall_time_s) + " s wall"));
   }
   r.pass = true;
   for (const auto& ch : r.checks) {

@@ -13,8 +13,8 @@ namespace {
 
 const char* const kNames[6] = {"relay", "environment", "slave", "master", "operator", "controller"};
 
-// VmRSS [MB] and utime + stime [s] of a process, from /proc; false when it is gone.
-bool proc_usage(pid_t pid, double& rss_mb, double& cpu_s) {
+// VmRSS and RssAnon [MB] and utime + stime [s] of a process, from /proc; false when gone.
+bool proc_usage(pid_t pid, double& rss_mb, double& anon_mb, double& cpu_s) {
   std::ifstream st("/proc/" + std::to_string(pid) + "/stat");
   std::string s((std::istreambuf_iterator<char>(st)), {});
   const auto rp = s.rfind(')');
@@ -33,8 +33,9 @@ bool proc_usage(pid_t pid, double& rss_mb, double& cpu_s) {
   std::string line;
   rss_mb = -1.0;
   while (std::getline(status, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) {
-      rss_mb = std::strtod(line.c_str() + 6, nullptr) / 1024.0;  // kB
+    if (line.rfind("VmRSS:", 0) == 0) rss_mb = std::strtod(line.c_str() + 6, nullptr) / 1024.0;
+    if (line.rfind("RssAnon:", 0) == 0) {
+      anon_mb = std::strtod(line.c_str() + 8, nullptr) / 1024.0;  // kB
       break;
     }
   }
@@ -59,7 +60,7 @@ SoakMonitor::SoakMonitor(const SoakSpec& spec, const std::string& dir, LiveView*
   samples_ = std::fopen(samples_path_.c_str(), "w");
   if (!events_ || !samples_) throw std::runtime_error(dir + ": cannot create the soak's files");
   std::fprintf(events_, "t_s,index,kind,component,pid,what\n");
-  std::fprintf(samples_, "t_s,component,pid,rss_mb,cpu_s\n");
+  std::fprintf(samples_, "t_s,component,pid,rss_mb,anon_mb,cpu_s\n");
   tty_ = isatty(STDERR_FILENO) != 0;
 }
 
@@ -81,8 +82,8 @@ void SoakMonitor::on_tick(double t, launch::RunControl& control) {
     }
     // Relay faults act in the relay on its own clock; the event only marks the time.
     std::fprintf(events_, "%.6f,%zu,%s,%s,%d,%s%s\n", t, next_fault_, f.kind.c_str(),
-                 f.component.c_str(), static_cast<int>(pid), done ? "" : "NOT APPLIED: ",
-                 f.describe().c_str());
+                 f.component.c_str(), static_cast<int>(pid),
+                 done ? "" : "NOT APPLIED: ", f.describe().c_str());
     std::fflush(events_);
     std::fprintf(stderr, "%s[soak] t = %.3f s: %s%s\n", tty_ ? "\n" : "", t, f.describe().c_str(),
                  done ? "" : " (not applied: the component was not running)");
@@ -102,9 +103,10 @@ void SoakMonitor::on_tick(double t, launch::RunControl& control) {
 void SoakMonitor::sample(double t, launch::RunControl& control) {
   for (const char* name : kNames) {
     const pid_t pid = control.pid(name);
-    double rss = 0.0, cpu = 0.0;
-    if (pid > 0 && proc_usage(pid, rss, cpu)) {
-      std::fprintf(samples_, "%.3f,%s,%d,%.3f,%.3f\n", t, name, static_cast<int>(pid), rss, cpu);
+    double rss = 0.0, anon = 0.0, cpu = 0.0;
+    if (pid > 0 && proc_usage(pid, rss, anon, cpu)) {
+      std::fprintf(samples_, "%.3f,%s,%d,%.3f,%.3f,%.3f\n", t, name, static_cast<int>(pid), rss,
+                   anon, cpu);
     }
   }
 }

@@ -38,10 +38,10 @@ void write(const std::string& path, const std::string& text) {
 std::string json(const SoakSpec& spec, const SoakResult& r) {
   std::ostringstream os;
   os << "{\n  \"soak\": " << quote(spec.name) << ",\n  \"spec\": " << quote(spec.source_path)
-     << ",\n  \"deployment\": " << quote(spec.deployment) << ",\n  \"duration_s\": "
-     << num(r.duration_s) << ",\n  \"wall_time_s\": " << num(r.wall_time_s)
-     << ",\n  \"ticks\": " << r.ticks << ",\n  \"pass\": " << (r.pass ? "true" : "false")
-     << ",\n  \"failed\": [";
+     << ",\n  \"deployment\": " << quote(spec.deployment)
+     << ",\n  \"duration_s\": " << num(r.duration_s)
+     << ",\n  \"wall_time_s\": " << num(r.wall_time_s) << ",\n  \"ticks\": " << r.ticks
+     << ",\n  \"pass\": " << (r.pass ? "true" : "false") << ",\n  \"failed\": [";
   for (std::size_t i = 0; i < r.failed.size(); ++i) os << (i ? ", " : "") << quote(r.failed[i]);
   os << "],\n  \"constraints\": [";
   for (std::size_t i = 0; i < r.checks.size(); ++i) {
@@ -99,13 +99,13 @@ std::string json(const SoakSpec& spec, const SoakResult& r) {
 std::string markdown(const SoakSpec& spec, const SoakResult& r) {
   std::ostringstream os;
   os << "# Soak report: " << spec.name << "\n\n"
-     << "**" << (r.pass ? "PASS" : "FAIL") << "**"
-     << (r.pass ? "" : " (failed: ");
+     << "**" << (r.pass ? "PASS" : "FAIL") << "**" << (r.pass ? "" : " (failed: ");
   for (std::size_t i = 0; i < r.failed.size(); ++i) os << (i ? ", " : "") << r.failed[i];
   os << (r.pass ? "" : ")") << ". Spec `" << spec.source_path << "`, deployment `"
      << spec.deployment << "`, " << num(r.duration_s) << " s at " << num(1.0 / spec.period_s)
      << " Hz (" << r.ticks << " ticks), wall time " << num(r.wall_time_s) << " s.\n\n"
-     << "## Constraints\n\n| constraint | result | measured | limit | how |\n|---|---|---|---|---|\n";
+     << "## Constraints\n\n| constraint | result | measured | limit | how "
+        "|\n|---|---|---|---|---|\n";
   for (const Check& c : r.checks) {
     os << "| `" << c.name << "` | " << (c.pass ? "pass" : "**FAIL**") << " | " << num(c.measured)
        << " " << c.unit << " | " << (c.unit.empty() ? "" : "≤ " + num(c.limit) + " " + c.unit)
@@ -123,7 +123,8 @@ std::string markdown(const SoakSpec& spec, const SoakResult& r) {
        << num(f.fault.recover_within_s) << " | " << (f.pass ? "pass" : "**FAIL**")
        << (f.note.empty() ? "" : " (" + f.note + ")") << " |\n";
   }
-  os << "\n## Components\n\n| component | exit | restarts (scheduled) | deadline misses | max input "
+  os << "\n## Components\n\n| component | exit | restarts (scheduled) | deadline misses | max "
+        "input "
         "age [ms] | CPU [s] | RSS after warm-up → end [MB] | RSS growth [MB] |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const ComponentFigures& c : r.components) {
@@ -168,14 +169,16 @@ void write_report(const SoakSpec& spec, const SoakResult& r, const std::string& 
     }
     return out;
   };
-  write(out_dir + "/plots/tracking.svg", svg_lines("|x_m - x_s| (max per bucket)", find("|x_m"), bands));
-  write(out_dir + "/plots/input-age.svg",
-        svg_lines("worst input age (max per bucket, log scale)", find("worst input age"), bands, true));
+  write(out_dir + "/plots/tracking.svg",
+        svg_lines("|x_m - x_s| (max per bucket)", find("|x_m"), bands));
+  write(out_dir + "/plots/input-age.svg", svg_lines("worst input age (max per bucket, log scale)",
+                                                    find("worst input age"), bands, true));
   write(out_dir + "/plots/round-trip.svg",
         svg_lines("measured round trip d (max per bucket)", find("measured round trip"), bands));
   write(out_dir + "/plots/rss.svg", svg_lines("RSS per component", find("RSS "), bands));
   for (std::size_t i = 0; i < r.histograms.size(); ++i) {
-    write(out_dir + "/plots/histogram-" + std::to_string(i) + ".svg", svg_histogram(r.histograms[i]));
+    write(out_dir + "/plots/histogram-" + std::to_string(i) + ".svg",
+          svg_histogram(r.histograms[i]));
   }
 }
 

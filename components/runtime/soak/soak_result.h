@@ -12,7 +12,7 @@
 namespace tether::soak {
 
 struct Check {
-  std::string name;   // the constraint's key, e.g. "input_age_p99_ms"
+  std::string name;  // the constraint's key, e.g. "input_age_p99_ms"
   bool pass = false;
   double measured = 0.0;
   double limit = 0.0;
@@ -35,8 +35,8 @@ struct FaultOutcome {
 struct Histogram {
   std::string name;
   std::string unit;
-  std::vector<double> edges;            // counts[i] is [edges[i], edges[i+1]); last is >= edges.back()
-  std::vector<std::uint64_t> counts;    // edges.size() entries
+  std::vector<double> edges;  // counts[i] is [edges[i], edges[i+1]); last is >= edges.back()
+  std::vector<std::uint64_t> counts;  // edges.size() entries
   double p50 = 0.0, p99 = 0.0, p999 = 0.0, max = 0.0;
   std::uint64_t n = 0;
 };

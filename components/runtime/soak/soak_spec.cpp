@@ -102,9 +102,8 @@ SoakFault parse_fault(const MapReader& m, const runtime::Deployment& d, double d
     f.component = m.text("component");
     if (std::find(kComponentNames.begin(), kComponentNames.end(), f.component) ==
         kComponentNames.end()) {
-      m.fail("component",
-             "unknown component '" + f.component +
-                 "' (one of relay, environment, slave, master, operator, controller)");
+      m.fail("component", "unknown component '" + f.component +
+                              "' (one of relay, environment, slave, master, operator, controller)");
     }
     f.at_s = m.number("at");
     if (!(f.at_s > 0.0)) m.fail("at", "must be > 0 (got " + to_text(f.at_s) + ")");
@@ -186,7 +185,8 @@ SoakSpec load_soak_spec(const std::string& path, const std::vector<std::string>&
   s.source_path = path;
   s.name = top.text_or("name", fs::path(path).stem().string());
   const std::string dep = top.text("deployment");
-  const fs::path dp = fs::path(dep).is_absolute() ? fs::path(dep) : fs::path(path).parent_path() / dep;
+  const fs::path dp =
+      fs::path(dep).is_absolute() ? fs::path(dep) : fs::path(path).parent_path() / dep;
   if (!fs::exists(dp)) top.fail("deployment", "no such file: " + dp.string());
   s.deployment = dp.lexically_normal().string();
   s.duration_s = top.number("duration_s");

@@ -19,8 +19,8 @@ struct SoakFault {
   std::string kind;       // loss, ..., blackout, kill, mute
   std::string component;  // "relay" for relay faults
   double at_s = 0.0;
-  double duration_s = 0.0;  // kill: 0 (the restart is the launcher's)
-  RelayFault relay;         // site == kRelay
+  double duration_s = 0.0;        // kill: 0 (the restart is the launcher's)
+  RelayFault relay;               // site == kRelay
   double recover_within_s = 0.0;  // the bound on recovery after the fault's end
   bool expect_safe = false;       // whether the safe mode must engage
   std::string describe() const;   // "spike x3 for 2 s", "kill -9 slave", ...
@@ -44,14 +44,14 @@ struct Constraints {
 struct SoakSpec {
   std::string source_path;
   std::string name;
-  std::string deployment;  // resolved path
+  std::string deployment;              // resolved path
   std::vector<std::string> overrides;  // for the deployment (set:), in order
   double duration_s = 0.0;
   double period_s = 1e-3;  // the deployment's
   std::uint64_t seed = 1;
-  double progress_s = 10.0;   // a progress line this often when not on a terminal
+  double progress_s = 10.0;    // a progress line this often when not on a terminal
   double rss_warmup_s = 20.0;  // RSS growth is measured from this long after each start
-  double sample_s = 1.0;      // RSS / CPU sampling period
+  double sample_s = 1.0;       // RSS / CPU sampling period
   Constraints constraints;
   std::vector<SoakFault> faults;  // sorted by at_s
   // The relay's part of the schedule as YAML, for `--set relay.faults=...`.
