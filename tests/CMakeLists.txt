@@ -13,8 +13,10 @@ add_executable(tether-unit-tests
   unit/test_expression.cpp
   unit/test_delay_profile.cpp
   unit/test_rtt_trace_file.cpp
+  unit/test_relay_faults.cpp
+  unit/test_table_recovery.cpp
 )
-target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime GTest::gtest_main)
+target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime tether_launch GTest::gtest_main)
 target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-unit-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
@@ -32,6 +34,7 @@ target_sources(tether-scenario-tests PRIVATE
   scenario/test_lockstep_determinism.cpp
   scenario/test_stamped_delay.cpp
   scenario/test_robust_scenarios.cpp
+  scenario/test_fault_scenarios.cpp
 )
 
 # Allocation counting replaces the global operator new: it gets a binary of its own.

@@ -27,7 +27,7 @@ faults:
   - {at: 10.5, kind: reorder, duration: 2, probability: 0.3, by_s: 0.004}
   - {at: 13, kind: spike, duration: 2, factor: 3}
   - {at: 16, kind: fast_fall, peak_s: 0.1, rate: 2}
-  - {at: 24, kind: blackout, duration: 0.5}
+  - {at: 18, kind: blackout, duration: 0.5}
   - {at: 42, kind: mute, component: master, duration: 0.5}
   - {at: 45, kind: kill, component: slave}
   - {at: 52, kind: kill, component: controller}

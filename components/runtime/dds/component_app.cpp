@@ -37,8 +37,10 @@ ComponentApp::ComponentApp(const runtime::Deployment& d, std::string name, std::
   log_ = spdlog::get(name_);
   if (!log_) log_ = spdlog::stderr_color_mt(name_);
   log_->set_pattern("[%n] %l: %v");
-  // Tables survive a kill -9 in a file mapping (table.h); hidden, per incarnation.
-  Table::backing_prefix() = run_dir_ + "/." + name_ + "." + std::to_string(getpid());
+  // Tables survive a kill -9 in a tmpfs mapping (table.h), in the spool folder of the
+  // launcher that started us; without one (no such folder) they stay in plain memory.
+  Table::backing_prefix() =
+      table_spool_dir(getppid()) + "/." + name_ + "." + std::to_string(getpid());
   // Before the participant exists, so Fast DDS's receive and event threads inherit it: the
   // data path runs through them, and a descheduled receive thread stalls a loop as surely as
   // a descheduled loop.

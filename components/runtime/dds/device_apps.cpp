@@ -25,9 +25,17 @@ std::size_t DeviceHost::take_inputs(double t, DeliveredCommand* out) {
                                            older_) == ReadResult::kNewData;
   if (fresh) {
     count_in();
-    // The relay says when the network delivered it; the physics applies it from then.
-    out[0] = {from_wire(commands_.latest()), commands_.latest().delivered_at()};
-    n = 1;
+    // A command marked safe carries no force and is never applied: the device holds, and the
+    // command in force (the echo the controller measures its round trip on) stays the last
+    // real one. Without this a device whose health view lags applies the controller's
+    // zero-force safe commands, and the controller, restarting after the episode, measures
+    // its round trip on commands its core never issued.
+    commanded_safe_ = commands_.latest().mode() != 0;
+    if (!commanded_safe_) {
+      // The relay says when the network delivered it; the physics applies it from then.
+      out[0] = {from_wire(commands_.latest()), commands_.latest().delivered_at()};
+      n = 1;
+    }
   }
   command_age_.update(fresh, deployment().period_s);
   health_in_.take_each([this](const tether_msgs::ComponentHealth& h) {
@@ -39,10 +47,10 @@ std::size_t DeviceHost::take_inputs(double t, DeliveredCommand* out) {
   const std::uint64_t missed = commands_.status().deadline_misses.load();
   late_ = deployment().dds.safe_on_deadline && (late_ || missed > missed_seen_) && !fresh;
   missed_seen_ = missed;
-  safe_.update(controller_safe_ || stale || late_, t,
-               controller_safe_ ? "the controller is in safe mode"
-               : stale          ? "commands stopped"
-                                : "commands missed their deadline");
+  safe_.update(controller_safe_ || commanded_safe_ || stale || late_, t,
+               controller_safe_ || commanded_safe_ ? "the controller is in safe mode"
+               : stale                             ? "commands stopped"
+                                                   : "commands missed their deadline");
   max_input_age_s_ = command_age_.max_s();
   return n;
 }

@@ -35,6 +35,7 @@ class DeviceHost : public ComponentApp {
   InputAge command_age_;
   SafeMode safe_;
   bool controller_safe_ = false;
+  bool commanded_safe_ = false;  // the newest command is marked safe
   bool late_ = false;
   std::uint64_t missed_seen_ = 0;
   std::uint64_t older_ = 0;  // commands refused as older than one already taken

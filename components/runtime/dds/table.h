@@ -2,11 +2,13 @@
 // only stores numbers, it never formats or touches a file.
 //
 // When a backing prefix is set (ComponentApp does, per process), the rows live in a shared
-// file mapping, <prefix>.rows with the column names in <prefix>.cols. A process killed with
-// -9 never writes its CSV, but what it stored is in the page cache and survives it: the
-// launcher turns such leftovers back into rows (launch/table_recovery.h). A clean finish
-// writes the CSV and removes them. The mapping is fully allocated and populated up front, so
-// the loop never faults a page in and the RSS does not creep as the run goes on.
+// mapping of a tmpfs file, <prefix>.rows with the column names in <prefix>.cols. A process
+// killed with -9 never writes its CSV, but what it stored is in that file and survives it:
+// the launcher turns such leftovers back into rows (launch/table_recovery.h). A clean finish
+// writes the CSV and removes them. tmpfs, not the run folder: a shared mapping of a disk
+// file write-protects its pages for writeback, and the loop would fault (and may wait on the
+// journal) now and then. The mapping is allocated and populated up front, so the loop never
+// faults a page in and the RSS does not creep as the run goes on.
 #pragma once
 
 #include <fcntl.h>
@@ -18,6 +20,11 @@
 #include <vector>
 
 namespace tether::dds {
+
+// The launcher's spool folder for its components' tables (created and removed by it).
+inline std::string table_spool_dir(long launcher_pid) {
+  return "/dev/shm/tether-tables-" + std::to_string(launcher_pid);
+}
 
 class Table {
  public:

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <spdlog/spdlog.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -14,6 +15,7 @@
 #include <memory>
 #include <sstream>
 
+#include "runtime/dds/table.h"
 #include "runtime/launch/child_process.h"
 #include "runtime/launch/merge.h"
 #include "runtime/launch/table_recovery.h"
@@ -154,6 +156,17 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
       << o.resolved_yaml << "\n";
   }
 
+  // The components' tables live here while they run (dds/table.h); see recover_tables.
+  const std::string spool = dds::table_spool_dir(getpid());
+  fs::create_directories(spool);
+  struct RemoveSpool {
+    std::string dir;
+    ~RemoveSpool() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } remove_spool{spool};
+
   Children cs;
   for (const char* name : kComponents) {
     std::vector<std::string> argv = {o.self_exe,   "component", name, "--deployment",
@@ -268,7 +281,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
 
   runtime::SimResult r;
   try {
-    recover_tables(dir);  // what killed processes had recorded
+    recover_tables(dir, spool);  // what killed processes had recorded
     r = merge_run(d, dir);
   } catch (const std::exception& e) {
     if (deaths.empty()) deaths.push_back(e.what());

@@ -59,10 +59,11 @@ void read_csv(const std::string& path, Rows& rows) {
 
 }  // namespace
 
-int recover_tables(const std::string& run_dir) {
+int recover_tables(const std::string& run_dir, const std::string& spool_dir) {
+  if (!fs::is_directory(spool_dir)) return 0;
   // Leftovers: .<name>.<pid>[.<n>].rows with its .cols beside it.
   std::map<std::string, std::vector<fs::path>> by_name;
-  for (const auto& e : fs::directory_iterator(run_dir)) {
+  for (const auto& e : fs::directory_iterator(spool_dir)) {
     const std::string f = e.path().filename().string();
     if (f.size() > 6 && f[0] == '.' && f.compare(f.size() - 5, 5, ".rows") == 0) {
       by_name[f.substr(1, f.find('.', 1) - 1)].push_back(e.path());

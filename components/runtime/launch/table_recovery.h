@@ -8,7 +8,8 @@
 
 namespace tether::launch {
 
-// Returns how many leftover tables were recovered. Throws std::runtime_error on I/O errors.
-int recover_tables(const std::string& run_dir);
+// Leftovers are in spool_dir, the CSVs in run_dir. Returns how many leftover tables were
+// recovered. Throws std::runtime_error on I/O errors.
+int recover_tables(const std::string& run_dir, const std::string& spool_dir);
 
 }  // namespace tether::launch

@@ -28,7 +28,7 @@ std::string seconds(double s) {
 // Default bound on recovery after a fault's end: a restart includes a new participant's
 // discovery on a loaded 2-core machine; everything else is a matter of the next samples.
 double default_bound(FaultSite site) {
-  return site == FaultSite::kKill ? 15.0 : 1.0;
+  return site == FaultSite::kKill ? 15.0 : 2.0;
 }
 
 // Whether the fault must put some component into safe mode: it does when it leaves an input

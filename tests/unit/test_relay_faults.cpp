@@ -1,0 +1,236 @@
+// Each relay fault in the Relay component itself (no DDS): fed one command per millisecond,
+// what comes out shows the fault, and only within its window.
+#include "relay/relay.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "common/device_integrator.h"
+#include "common/param_error.h"
+#include "model/delay_profile.h"
+
+namespace tether {
+namespace {
+
+constexpr double kTs = 1e-3;
+constexpr double kTau = 0.02;  // one way, constant
+
+struct Out {
+  std::uint64_t seq;
+  double sent;
+  double arrival;
+};
+
+// Runs 0..until_s with one command per tick; returns every delivery to the slave, in order.
+std::vector<Out> run(const std::vector<RelayFault>& faults, double until_s = 3.0,
+                     std::uint64_t seed = 1, Relay** keep = nullptr) {
+  RelayParams p;
+  p.tau1 = std::make_shared<model::ConstantDelay>(kTau);
+  p.tau2 = std::make_shared<model::ConstantDelay>(kTau);
+  p.capacity = 4096;
+  p.faults = faults;
+  p.fault_seed = seed;
+  static std::unique_ptr<Relay> relay;
+  relay = std::make_unique<Relay>(p);
+  if (keep) *keep = relay.get();
+  std::vector<DeliveredCommand> buf(p.capacity);
+  std::vector<Out> out;
+  const auto n = static_cast<long>(std::llround(until_s / kTs));
+  for (long k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * kTs;
+    const std::size_t got =
+        relay->release_commands(RelayChannel::kCommandToSlave, t, buf.data(), buf.size());
+    for (std::size_t i = 0; i < got; ++i) {
+      out.push_back({buf[i].command.seq, buf[i].command.sent_at, buf[i].arrival});
+    }
+    CommandSample c;
+    c.seq = static_cast<std::uint64_t>(k);
+    c.sent_at = t;
+    relay->send_command(c, t);
+  }
+  return out;
+}
+
+RelayFault fault(FaultKind kind, double at, double duration) {
+  RelayFault f;
+  f.kind = kind;
+  f.at_s = at;
+  f.duration_s = duration;
+  return f;
+}
+
+std::size_t sent_in(const std::vector<Out>& out, double a, double b) {
+  std::size_t n = 0;
+  for (const Out& o : out) n += o.sent >= a - 1e-9 && o.sent < b - 1e-9 ? 1 : 0;
+  return n;
+}
+
+TEST(RelayFaults, NoFaultDeliversEverySampleOnceInOrderAfterTau) {
+  const auto out = run({});
+  ASSERT_EQ(out.size(), 2981u);  // sent by 2.980 s arrive by 3.0 s
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(out[i].seq, i);
+    EXPECT_NEAR(out[i].arrival - out[i].sent, kTau, 1e-9);
+  }
+}
+
+TEST(RelayFaults, RandomLossDropsAboutItsProbabilityOnlyInItsWindow) {
+  RelayFault f = fault(FaultKind::kLoss, 1.0, 1.0);
+  f.probability = 0.3;
+  Relay* r = nullptr;
+  const auto out = run({f}, 3.0, 1, &r);
+  EXPECT_EQ(sent_in(out, 0.0, 1.0), 1000u);
+  EXPECT_NEAR(static_cast<double>(sent_in(out, 1.0, 2.0)), 700.0, 50.0);
+  EXPECT_EQ(sent_in(out, 2.0, 2.98), 980u);
+  // The counter covers both command channels (each drawn on its own).
+  EXPECT_NEAR(static_cast<double>(r->fault_counters().lost), 600.0, 70.0);
+}
+
+TEST(RelayFaults, BurstLossDropsExactlyTheBursts) {
+  RelayFault f = fault(FaultKind::kBurstLoss, 1.0, 1.0);
+  f.burst_s = 0.05;
+  f.every_s = 0.25;
+  const auto out = run({f});
+  EXPECT_EQ(sent_in(out, 1.0, 2.0), 1000u - 4 * 50);
+  for (const Out& o : out) {
+    if (o.sent >= 1.0 && o.sent < 2.0) {
+      EXPECT_GE(std::fmod(o.sent - 1.0 + 1e-9, 0.25), 0.05 - 1e-6) << o.sent;
+    }
+  }
+}
+
+TEST(RelayFaults, DuplicatesArriveTwiceTheCopyLater) {
+  RelayFault f = fault(FaultKind::kDuplicate, 1.0, 1.0);
+  f.probability = 0.5;
+  f.after_s = 0.002;
+  const auto out = run({f});
+  std::vector<int> times(4000, 0);
+  std::vector<double> first(4000, -1.0);
+  std::size_t twice = 0;
+  for (const Out& o : out) {
+    if (++times[o.seq] == 2) {
+      ++twice;
+      EXPECT_NEAR(o.arrival - first[o.seq], 0.002, 1e-9);
+      EXPECT_GE(o.sent, 1.0 - 1e-9);
+      EXPECT_LT(o.sent, 2.0);
+    } else {
+      first[o.seq] = o.arrival;
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(twice), 500.0, 50.0);
+}
+
+// Reordered samples overtaken by later ones: the device applies each at most once and never
+// goes back to an older command than the one in force.
+TEST(RelayFaults, ReorderingIsRefusedByTheDevice) {
+  RelayFault f = fault(FaultKind::kReorder, 1.0, 1.0);
+  f.probability = 0.3;
+  f.by_s = 0.004;
+  const auto out = run({f});
+  std::size_t inversions = 0;
+  for (std::size_t i = 1; i < out.size(); ++i) inversions += out[i].seq < out[i - 1].seq ? 1 : 0;
+  EXPECT_GT(inversions, 200u);
+  DeviceIntegrator dev(0.0, 0.0, 1e-4, 0.0);
+  std::uint64_t in_force = 0;
+  for (const Out& o : out) {
+    DeliveredCommand c;
+    c.command.seq = o.seq;
+    c.arrival = o.arrival;
+    dev.advance(
+        o.arrival, &c, 1, [](const CommandSample&) { return 0.0; },
+        [](double, const model::AxisState&, double) { return 0.0; });
+    EXPECT_GE(dev.in_force().seq, in_force);
+    in_force = dev.in_force().seq;
+  }
+  EXPECT_GT(dev.rejected_out_of_order(), 200u);
+}
+
+TEST(RelayFaults, SpikeMultipliesTheDelayAndLeavesAGapAtItsOnset) {
+  RelayFault f = fault(FaultKind::kSpike, 1.0, 0.5);
+  f.factor = 4.0;
+  const auto out = run({f});
+  double gap = 0.0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double delay = out[i].arrival - out[i].sent;
+    const bool in = out[i].sent >= 1.0 && out[i].sent < 1.5;
+    EXPECT_NEAR(delay, in ? 4 * kTau : kTau, 1e-9) << out[i].sent;
+    if (i > 0) gap = std::max(gap, out[i].arrival - out[i - 1].arrival);
+  }
+  EXPECT_NEAR(gap, 3 * kTau + kTs, 1e-9);  // nothing arrives while the delay jumps up
+}
+
+// The delay falls faster than time: later samples overtake earlier ones (dd/dt >= 1 in the
+// arrival-time convention), and the device keeps only the newest.
+TEST(RelayFaults, FastFallMakesLaterSamplesOvertake) {
+  RelayFault f = fault(FaultKind::kFastFall, 1.0, 0.0);
+  f.peak_s = 0.1;
+  f.rise_rate = 0.5;
+  f.rate = 2.0;
+  f.duration_s = f.peak_s / f.rise_rate + f.peak_s / f.rate;
+  EXPECT_NEAR(f.fast_fall_extra(1.2), 0.1, 1e-12);
+  EXPECT_NEAR(f.fast_fall_extra(1.225), 0.05, 1e-12);
+  EXPECT_EQ(f.fast_fall_extra(1.26), 0.0);
+  const auto out = run({f});
+  std::size_t inversions = 0;
+  for (std::size_t i = 1; i < out.size(); ++i) inversions += out[i].seq < out[i - 1].seq ? 1 : 0;
+  EXPECT_GT(inversions, 40u);
+  EXPECT_EQ(out.size(), 2981u);  // nothing lost, only reordered
+}
+
+TEST(RelayFaults, BlackoutDeliversNothingInItsWindowByArrival) {
+  const auto out = run({fault(FaultKind::kBlackout, 1.0, 0.5)});
+  for (const Out& o : out) EXPECT_TRUE(o.arrival < 1.0 || o.arrival >= 1.5) << o.arrival;
+  EXPECT_EQ(out.size(), 2981u - 500);
+}
+
+TEST(RelayFaults, ChannelsSelectWhereTheFaultActs) {
+  RelayFault f = fault(FaultKind::kBlackout, 1.0, 0.5);
+  f.channels = 1u << static_cast<int>(RelayChannel::kCommandToMaster);
+  EXPECT_EQ(run({f}).size(), 2981u);  // the slave's channel is untouched
+}
+
+TEST(RelayFaults, SameSeedSameDecisionsOtherSeedOthers) {
+  RelayFault f = fault(FaultKind::kLoss, 0.5, 2.0);
+  f.probability = 0.5;
+  const auto a = run({f}, 3.0, 7);
+  const auto b = run({f}, 3.0, 7);
+  const auto c = run({f}, 3.0, 8);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].seq, b[i].seq);
+  bool differ = a.size() != c.size();
+  for (std::size_t i = 0; !differ && i < a.size(); ++i) differ = a[i].seq != c[i].seq;
+  EXPECT_TRUE(differ);
+}
+
+TEST(RelayFaults, ValidationNamesTheKey) {
+  const auto key_of = [](RelayFault f) {
+    try {
+      f.validate();
+    } catch (const ParamError& e) {
+      return e.key();
+    }
+    return std::string("valid");
+  };
+  RelayFault f = fault(FaultKind::kLoss, 1.0, 1.0);
+  f.probability = 1.5;
+  EXPECT_EQ(key_of(f), "probability");
+  f = fault(FaultKind::kSpike, 1.0, 1.0);
+  f.factor = 1.0;
+  EXPECT_EQ(key_of(f), "factor");
+  f = fault(FaultKind::kFastFall, 1.0, 0.0);
+  f.peak_s = 0.1;
+  f.rate = 0.9;
+  EXPECT_EQ(key_of(f), "rate");
+  f = fault(FaultKind::kBurstLoss, 1.0, 1.0);
+  f.every_s = 0.1;
+  f.burst_s = 0.2;
+  EXPECT_EQ(key_of(f), "burst_s");
+  f = fault(FaultKind::kBlackout, 1.0, 0.0);
+  EXPECT_EQ(key_of(f), "duration");
+}
+
+}  // namespace
+}  // namespace tether
