@@ -45,7 +45,7 @@ target_compile_definitions(tether-allocation-tests PRIVATE TETHER_SOURCE_DIR="${
 gtest_discover_tests(tether-allocation-tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user runs it.
-add_executable(tether-cli-tests cli/test_sim_cli.cpp cli/test_run_cli.cpp)
+add_executable(tether-cli-tests cli/test_sim_cli.cpp cli/test_run_cli.cpp cli/test_soak_cli.cpp)
 target_link_libraries(tether-cli-tests PRIVATE GTest::gtest_main)
 target_include_directories(tether-cli-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(tether-cli-tests tether)
@@ -73,3 +73,18 @@ add_executable(tether-qos-tests unit/test_qos_profiles.cpp)
 target_link_libraries(tether-qos-tests PRIVATE tether_dds GTest::gtest_main)
 target_compile_definitions(tether-qos-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-qos-tests DISCOVERY_TIMEOUT 60)
+
+# Soak: the CI spec run for real (about 90 s, alone: six 1 kHz processes and faults), then its
+# folder re-evaluated with constraints tightened below what it achieved.
+set(TETHER_SOAK_CI_DIR ${CMAKE_BINARY_DIR}/soak-ci)
+add_test(NAME soak.ci COMMAND sh -c
+  "rm -rf '${TETHER_SOAK_CI_DIR}' && exec '$<TARGET_FILE:tether>' soak '${PROJECT_SOURCE_DIR}/tests/soak/ci.yaml' --out '${TETHER_SOAK_CI_DIR}'")
+set_tests_properties(soak.ci PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_SETUP soak_ci)
+add_executable(tether-soak-tests soak/test_soak_check.cpp)
+target_link_libraries(tether-soak-tests PRIVATE GTest::gtest_main)
+target_include_directories(tether-soak-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(tether-soak-tests tether)
+target_compile_definitions(tether-soak-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TETHER_BIN="$<TARGET_FILE:tether>" TETHER_SOAK_CI_DIR="${TETHER_SOAK_CI_DIR}")
+add_test(NAME soak.check COMMAND tether-soak-tests)
+set_tests_properties(soak.check PROPERTIES FIXTURES_REQUIRED soak_ci TIMEOUT 300)

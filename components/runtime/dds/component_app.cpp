@@ -9,6 +9,7 @@
 
 #include <cstring>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -70,7 +71,10 @@ void ComponentApp::say(const std::string& line) {
 
 void ComponentApp::publish_health(HealthState s, double t) {
   health_msg_.state(static_cast<std::uint8_t>(s));
-  health_msg_.deadline_misses(deadline_misses_);
+  // Live: every reader's count so far (the derived classes add theirs only at the end).
+  std::uint64_t misses = 0;
+  for (const auto& r : reader_registry()) misses += r.second->deadline_misses.load();
+  health_msg_.deadline_misses(std::max(deadline_misses_, misses));
   health_msg_.liveliness_lost(liveliness_lost_);
   health_msg_.safe_episodes(safe_episodes_);
   health_msg_.samples_in(samples_in_);

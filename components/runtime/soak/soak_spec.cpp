@@ -114,6 +114,12 @@ SoakFault parse_fault(const MapReader& m, const runtime::Deployment& d, double d
       }
     }
   } else {
+    FaultKind k;
+    if (!relay_fault_kind(f.kind, k)) {
+      std::string list;
+      for (const std::string& c : relay_fault_kind_names()) list += c + ", ";
+      m.fail("kind", "must be one of " + list + "kill, mute (got '" + f.kind + "')");
+    }
     if (m.has("component")) {
       const std::string c = m.text("component");
       if (c != "relay") {
@@ -179,6 +185,7 @@ std::string SoakFault::describe() const {
 SoakSpec load_soak_spec(const std::string& path, const std::vector<std::string>& overrides,
                         std::optional<double> duration) {
   runtime::Source src;
+  if (!fs::is_regular_file(path)) throw DeploymentError(path + ": cannot open soak spec");
   const YAML::Node root = runtime::load_tree(path, overrides, src);
   const MapReader top(src, root, "");
   SoakSpec s;
