@@ -55,14 +55,15 @@ gtest_discover_tests(tether-cli-tests DISCOVERY_TIMEOUT 60)
 
 # Multi-process tests on loopback. They run alone (RUN_SERIAL): six processes at 1 kHz each
 # need the two cores to themselves for the timing checks to mean anything.
-add_executable(tether-integration-tests integration/test_distributed.cpp)
-target_link_libraries(tether-integration-tests PRIVATE tether_runtime GTest::gtest_main)
+add_executable(tether-integration-tests integration/test_distributed.cpp
+  integration/test_newest_only.cpp)
+target_link_libraries(tether-integration-tests PRIVATE tether_runtime tether_dds GTest::gtest_main)
 target_include_directories(tether-integration-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(tether-integration-tests tether)
 target_compile_definitions(tether-integration-tests PRIVATE
   TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TETHER_BIN="$<TARGET_FILE:tether>")
 # One ctest entry per suite, so the 40 s paper run (one SetUpTestSuite) happens once.
-foreach(suite DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun)
+foreach(suite DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun NewestOnly)
   string(REPLACE "/" "." name "integration.${suite}")
   add_test(NAME ${name} COMMAND tether-integration-tests --gtest_filter=${suite}.*)
   set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
