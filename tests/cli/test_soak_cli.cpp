@@ -56,31 +56,34 @@ TEST_F(SoakCli, UnknownConstraintIsNamedWithItsLine) {
 }
 
 TEST_F(SoakCli, FaultAfterTheEndOfTheRunIsRejected) {
-  const std::string f =
-      spec("constraints: {}\nfaults:\n  - {at: 5, kind: loss, duration: 1, probability: 0.1}\n"
-           "  - {at: 29, kind: blackout, duration: 2}\n");
-  expect_rejected(f, {},
-                  f + ":7: faults[1].at: the fault (29 s to 31 s) ends after the end of the run (30 s)");
+  const std::string f = spec(
+      "constraints: {}\nfaults:\n  - {at: 5, kind: loss, duration: 1, probability: 0.1}\n"
+      "  - {at: 29, kind: blackout, duration: 2}\n");
+  expect_rejected(
+      f, {}, f + ":7: faults[1].at: the fault (29 s to 31 s) ends after the end of the run (30 s)");
   // The same through --duration: the spec's faults no longer fit.
   const std::string ci = std::string(TETHER_SOURCE_DIR) + "/tests/soak/ci.yaml";
   expect_rejected(ci, {"--duration", "10"}, "ends after the end of the run (10 s)");
-  const std::string k = spec("constraints: {}\nfaults:\n  - {at: 31, kind: kill, component: slave}\n");
+  const std::string k =
+      spec("constraints: {}\nfaults:\n  - {at: 31, kind: kill, component: slave}\n");
   expect_rejected(k, {}, "faults[0].at: the fault (31 s to 31 s) ends after the end of the run");
 }
 
 TEST_F(SoakCli, FaultOnUnknownComponentIsRejected) {
-  const std::string f = spec("constraints: {}\nfaults:\n  - {at: 5, kind: kill, component: slav}\n");
+  const std::string f =
+      spec("constraints: {}\nfaults:\n  - {at: 5, kind: kill, component: slav}\n");
   expect_rejected(f, {}, f + ":6: faults[0].component: unknown component 'slav'");
-  const std::string m =
-      spec("constraints: {}\nfaults:\n  - {at: 5, kind: loss, duration: 1, probability: 0.1, "
-           "component: master}\n");
+  const std::string m = spec(
+      "constraints: {}\nfaults:\n  - {at: 5, kind: loss, duration: 1, probability: 0.1, "
+      "component: master}\n");
   expect_rejected(m, {}, "faults[0].component: a loss fault is the relay's (got 'master')");
 }
 
 TEST_F(SoakCli, UnknownFaultKindListsTheKinds) {
   const std::string f = spec("constraints: {}\nfaults:\n  - {at: 5, kind: jitter, duration: 1}\n");
-  expect_rejected(f, {}, "faults[0].kind: must be one of loss, burst_loss, duplicate, reorder, "
-                         "spike, fast_fall, blackout, kill, mute (got 'jitter')");
+  expect_rejected(f, {},
+                  "faults[0].kind: must be one of loss, burst_loss, duplicate, reorder, "
+                  "spike, fast_fall, blackout, kill, mute (got 'jitter')");
 }
 
 TEST_F(SoakCli, BadValuesAndOverridesAreNamed) {

@@ -37,8 +37,8 @@ class SoakCheck : public ::testing::Test {
   void TearDown() override { fs::remove_all(out_); }
 
   int check(const std::vector<std::string>& sets, std::string& output) {
-    std::vector<std::string> args = {"soak", kSpec, "--check", TETHER_SOAK_CI_DIR, "--out",
-                                     out_.string()};
+    std::vector<std::string> args = {"soak",  kSpec,        "--check", TETHER_SOAK_CI_DIR,
+                                     "--out", out_.string()};
     for (const auto& s : sets) {
       args.push_back("--set");
       args.push_back(s);
@@ -76,8 +76,7 @@ TEST_F(SoakCheck, TrackingBoundBelowTheRunFailsNamingIt) {
   set << "constraints.tracking.rms_xm_minus_xs_m=" << rms * 0.5;
   std::string out;
   EXPECT_EQ(check({set.str()}, out), 1) << out;
-  EXPECT_NE(out.find("error: soak failed: tracking.rms_xm_minus_xs_m\n"), std::string::npos)
-      << out;
+  EXPECT_NE(out.find("error: soak failed: tracking.rms_xm_minus_xs_m\n"), std::string::npos) << out;
   const std::string r = test::read_text((out_ / "soak-report.json").string());
   EXPECT_NE(r.find("\"failed\": [\"tracking.rms_xm_minus_xs_m\"]"), std::string::npos) << r;
 }
