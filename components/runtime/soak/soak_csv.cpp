@@ -19,11 +19,9 @@ const std::vector<double>& Columns::operator[](const std::string& name) const {
 }
 
 const std::vector<std::string>& Columns::str(const std::string& name) const {
-  std::size_t j = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return text[i];
   }
-  (void)j;
   throw std::runtime_error("no column " + name);
 }
 
@@ -108,13 +106,25 @@ void walk(const std::string& s, F&& on_value) {
   int list = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const char ch = s[i];
-    if (ch == '[') {
-      ++list;
-    } else if (ch == ']') {
-      --list;
-    } else if (list > 0) {
+    if (ch == '"') {  // strings first: they may hold any of the structural characters
+      const std::size_t close = s.find('"', i + 1);
+      const std::string str = s.substr(i + 1, close - i - 1);
+      i = close;
+      if (list > 0) continue;
+      if (expect_key) {
+        key = str;
+        expect_key = false;
+      } else {
+        on_value(path, key, str, true);
+      }
       continue;
-    } else if (ch == '{') {
+    }
+    if (ch == '[' || ch == ']') {
+      list += ch == '[' ? 1 : -1;
+      continue;
+    }
+    if (list > 0 || ch == ':' || std::isspace(static_cast<unsigned char>(ch))) continue;
+    if (ch == '{') {
       if (!key.empty()) path.push_back(key);
       key.clear();
       expect_key = true;
@@ -123,18 +133,6 @@ void walk(const std::string& s, F&& on_value) {
       key.clear();
     } else if (ch == ',') {
       expect_key = true;
-    } else if (ch == '"') {
-      const std::size_t close = s.find('"', i + 1);
-      const std::string str = s.substr(i + 1, close - i - 1);
-      i = close;
-      if (expect_key) {
-        key = str;
-        expect_key = false;
-      } else {
-        on_value(path, key, str, true);
-      }
-    } else if (ch == ':' || std::isspace(static_cast<unsigned char>(ch))) {
-      continue;
     } else if (!expect_key) {
       const std::size_t end = s.find_first_of(",}\n", i);
       on_value(path, key, s.substr(i, end - i), false);
