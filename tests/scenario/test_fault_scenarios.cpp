@@ -46,7 +46,7 @@ TEST(FaultScenarios, EveryRelayFaultInLockstepStaysBoundedAndInOrder) {
 
 TEST(FaultScenarios, SameFaultsSameRunBitForBit) {
   const runtime::Deployment d = runtime::load_deployment(test::source_path("deployment/soak.yaml"),
-                                                         {"duration_s=20", kAllFaults});
+                                                         {"duration_s=30", kAllFaults});
   std::vector<double> a, b;
   runtime::LockstepExecutor(d).run(
       [&](const runtime::RecordRow& row) { a.push_back(row.slave.x); });
