@@ -6,7 +6,7 @@
 name: soak-1h
 deployment: soak.yaml
 duration_s: 3600
-set: ["dds.domain=201"]
+set: ["dds.domain=201", "dds.discovery_timeout_s=30"]  # 1.5 GB of tables to populate first
 seed: 1
 progress_s: 30
 rss_warmup_s: 60
