@@ -6,7 +6,12 @@
 name: soak-1h
 deployment: soak.yaml
 duration_s: 3600
-set: ["dds.domain=201", "dds.discovery_timeout_s=30"]  # 1.5 GB of tables to populate first
+set:
+  - "dds.domain=201"
+  - "dds.discovery_timeout_s=30"  # each component first populates its tables for the hour
+  # Safe mode on a 50 ms input age, not 6 ms: on this shared machine stalls of 10-100 ms come
+  # every few seconds under load, and every safe episode costs the loop (README, Soak tests).
+  - "dds.max_input_age_s=0.05"
 seed: 1
 progress_s: 30
 rss_warmup_s: 60

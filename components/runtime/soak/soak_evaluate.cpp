@@ -21,6 +21,7 @@ struct PerTick {
   std::vector<std::vector<double>> cols;
   std::vector<char> present;
   std::size_t first = 0;  // its first row: before it, nothing is known
+  std::size_t end = 0;    // one past its last row
   // Down at k: no row although it had started (a killed component until its restart).
   bool down(std::size_t k) const { return k >= first && !present[k]; }
 };
@@ -34,6 +35,9 @@ PerTick per_tick(const std::string& path, const std::vector<std::string>& cols, 
   p.present.assign(n, 0);
   const auto& k = c["k"];
   p.first = c.rows ? static_cast<std::size_t>(std::max(0L, std::lround(k[0]))) : n;
+  p.end = c.rows
+              ? std::min(n, static_cast<std::size_t>(std::max(0L, std::lround(k[c.rows - 1]))) + 1)
+              : 0;
   for (std::size_t r = 0; r < c.rows; ++r) {
     const long kk = std::lround(k[r]);
     if (kk < 0 || static_cast<std::size_t>(kk) >= n) continue;
@@ -127,10 +131,12 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   const PerTick rel = per_tick(r.run_dir + "/relay.csv", {"tau1"}, n);
   const PerTick opr = per_tick(r.run_dir + "/operator.csv", {"fh_star"}, n);
 
+  // A run that stopped early (it diverged): what comes after its last tick was never run.
+  const std::size_t ran = std::max({ctl.end, mas.end, sla.end});
   // unsafe[k]: some component in safe mode or down at tick k.
   std::vector<char> unsafe(n, 0);
   std::vector<double> worst_age(n, kNaN), track(n, kNaN), rtt(n, kNaN), dme(n, kNaN);
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < ran; ++k) {
     const bool down = ctl.down(k) || mas.down(k) || sla.down(k) || rel.down(k) || opr.down(k);
     unsafe[k] = down || ctl.cols[0][k] > 0.5 || mas.cols[0][k] > 0.5 || sla.cols[0][k] > 0.5;
     double a = kNaN;
@@ -145,7 +151,7 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
     }
   }
   // The final tick: the devices have finished half a period before the controller.
-  if (n > 0) unsafe[n - 1] = unsafe[n > 1 ? n - 2 : 0];
+  if (ran > 0) unsafe[ran - 1] = unsafe[ran > 1 ? ran - 2 : 0];
 
   // Events: when each launcher fault fired, and whether it was applied.
   const Columns ev = read_columns(dir + "/soak-events.csv", {"t_s", "index"}, {"what"});
@@ -203,9 +209,15 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
       if (tb > limit || b >= n) ongoing = tb > limit;
     }
     o.recovery_s = std::max(0.0, o.recovered_at_s - end);
-    o.pass = o.applied && !ongoing && o.recovery_s <= f.recover_within_s &&
+    const bool reached = o.fired_at_s < static_cast<double>(ran) * period;
+    o.pass = reached && o.applied && !ongoing && o.recovery_s <= f.recover_within_s &&
              (o.engaged || !f.expect_safe);
-    if (!o.applied)
+    if (!reached) {
+      o.applied = false;
+      o.recovery_s = 0.0;
+      o.note = "not reached: the run stopped at " +
+               std::to_string(static_cast<double>(ran) * period) + " s";
+    } else if (!o.applied)
       o.note = "not applied: the component was not running";
     else if (f.expect_safe && !o.engaged)
       o.note = "safe mode expected, not engaged";
