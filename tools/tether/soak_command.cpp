@@ -82,8 +82,12 @@ int run_soak(const SoakOptions& o, const std::string& self_exe) {
     {
       std::ofstream y(dir + "/soak.yaml");
       runtime::Source src;
+      YAML::Node tree = runtime::load_tree(o.spec, o.overrides, src);
+      // Absolute, so the copy can be given to --check from anywhere.
+      tree["deployment"] = fs::absolute(spec.deployment).lexically_normal().string();
+      tree["duration_s"] = spec.duration_s;
       y << "# " << spec.name << ": the soak spec as run, with every --set applied.\n"
-        << runtime::load_tree(o.spec, o.overrides, src) << "\n";
+        << tree << "\n";
     }
     soak::LiveView live(d);
     soak::SoakMonitor monitor(spec, dir, &live);
