@@ -12,7 +12,7 @@ progress_s: 10
 rss_warmup_s: 15
 
 constraints:
-  deadline_misses: {max_per_topic: 400}
+  deadline_misses: {max_percent: 2.0}   # 0.3 % on a quiet machine, 0.8 % under load 23
   input_age_p99_ms: 5
   delay_model_error_p99_ms: 20
   tracking: {rms_xm_minus_xs_m: 0.02, max_xm_minus_xs_m: 0.15}
