@@ -15,9 +15,11 @@ add_executable(tether-unit-tests
   unit/test_rtt_trace_file.cpp
   unit/test_topology.cpp
   unit/test_monitor_decimator.cpp
+  unit/test_relay_faults.cpp
+  unit/test_table_recovery.cpp
 )
-target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime tether_monitor
-                      GTest::gtest_main)
+target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime tether_launch
+                      tether_monitor GTest::gtest_main)
 target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-unit-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
@@ -35,6 +37,7 @@ target_sources(tether-scenario-tests PRIVATE
   scenario/test_lockstep_determinism.cpp
   scenario/test_stamped_delay.cpp
   scenario/test_robust_scenarios.cpp
+  scenario/test_fault_scenarios.cpp
 )
 
 # Allocation counting replaces the global operator new: it gets a binary of its own.
@@ -47,7 +50,7 @@ gtest_discover_tests(tether-allocation-tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user runs it.
 add_executable(tether-cli-tests cli/test_sim_cli.cpp cli/test_run_cli.cpp cli/test_deploy_cli.cpp
-               cli/test_monitor_cli.cpp)
+               cli/test_monitor_cli.cpp cli/test_soak_cli.cpp)
 target_link_libraries(tether-cli-tests PRIVATE GTest::gtest_main)
 target_include_directories(tether-cli-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(tether-cli-tests tether)
@@ -57,14 +60,15 @@ gtest_discover_tests(tether-cli-tests DISCOVERY_TIMEOUT 60)
 
 # Multi-process tests on loopback. They run alone (RUN_SERIAL): six processes at 1 kHz each
 # need the two cores to themselves for the timing checks to mean anything.
-add_executable(tether-integration-tests integration/test_distributed.cpp)
-target_link_libraries(tether-integration-tests PRIVATE tether_runtime GTest::gtest_main)
+add_executable(tether-integration-tests integration/test_distributed.cpp
+  integration/test_newest_only.cpp)
+target_link_libraries(tether-integration-tests PRIVATE tether_runtime tether_dds GTest::gtest_main)
 target_include_directories(tether-integration-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(tether-integration-tests tether)
 target_compile_definitions(tether-integration-tests PRIVATE
   TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TETHER_BIN="$<TARGET_FILE:tether>")
 # One ctest entry per suite, so the 40 s paper run (one SetUpTestSuite) happens once.
-foreach(suite DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun)
+foreach(suite DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun NewestOnly)
   string(REPLACE "/" "." name "integration.${suite}")
   add_test(NAME ${name} COMMAND tether-integration-tests --gtest_filter=${suite}.*)
   set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
@@ -96,3 +100,18 @@ add_test(NAME e2e.MonitorInChromium
 set_tests_properties(e2e.MonitorInChromium PROPERTIES
   RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77
   ENVIRONMENT "TETHER_BIN=$<TARGET_FILE:tether>;TETHER_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/monitor;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules;DOMAIN=221")
+
+# Soak: the CI spec run for real (about 90 s, alone: six 1 kHz processes and faults), then its
+# folder re-evaluated with constraints tightened below what it achieved.
+set(TETHER_SOAK_CI_DIR ${CMAKE_BINARY_DIR}/soak-ci)
+add_test(NAME soak.ci COMMAND sh -c
+  "rm -rf '${TETHER_SOAK_CI_DIR}' && exec '$<TARGET_FILE:tether>' soak '${PROJECT_SOURCE_DIR}/tests/soak/ci.yaml' --out '${TETHER_SOAK_CI_DIR}'")
+set_tests_properties(soak.ci PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_SETUP soak_ci)
+add_executable(tether-soak-tests soak/test_soak_check.cpp)
+target_link_libraries(tether-soak-tests PRIVATE GTest::gtest_main)
+target_include_directories(tether-soak-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(tether-soak-tests tether)
+target_compile_definitions(tether-soak-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TETHER_BIN="$<TARGET_FILE:tether>" TETHER_SOAK_CI_DIR="${TETHER_SOAK_CI_DIR}")
+add_test(NAME soak.check COMMAND tether-soak-tests)
+set_tests_properties(soak.check PROPERTIES FIXTURES_REQUIRED soak_ci TIMEOUT 300)

@@ -2,6 +2,7 @@
 add_library(tether_runtime
   yaml_reader.cpp
   deployment_loader.cpp
+  relay_fault_loader.cpp
   deployment_dds.cpp
   deployment_topology.cpp
   rtt_trace_file.cpp
@@ -38,6 +39,12 @@ add_library(tether_launch
   launch/launcher.cpp
   launch/deploy.cpp
   launch/merge.cpp
+  launch/table_recovery.cpp
 )
 target_link_libraries(tether_launch PUBLIC tether_runtime)
 add_subdirectory(monitor)
+
+# `tether soak`: a spec, faults on schedule, the live view and the report.
+add_library(tether_soak soak/soak_spec.cpp soak/soak_monitor.cpp soak/live_view.cpp
+  soak/soak_csv.cpp soak/soak_evaluate.cpp soak/soak_report.cpp soak/svg_plot.cpp)
+target_link_libraries(tether_soak PUBLIC tether_runtime tether_dds tether_launch)

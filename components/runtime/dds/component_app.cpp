@@ -1,5 +1,7 @@
 #include "runtime/dds/component_app.h"
 
+#include "runtime/dds/table.h"
+
 #include <pthread.h>
 #include <sched.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -7,11 +9,13 @@
 
 #include <cstring>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <thread>
 
 namespace tether::dds {
 
@@ -64,6 +68,10 @@ ComponentApp::ComponentApp(const runtime::Deployment& d, std::string name, std::
   log_ = spdlog::get(name_);
   if (!log_) log_ = spdlog::stderr_color_mt(name_);
   log_->set_pattern("[%n] %l: %v");
+  // Tables survive a kill -9 in a tmpfs mapping (table.h), in the spool folder of the
+  // launcher that started us; without one (no such folder) they stay in plain memory.
+  Table::backing_prefix() =
+      table_spool_dir(getppid()) + "/." + name_ + "." + std::to_string(getpid());
   // Before the participant exists, so Fast DDS's receive and event threads inherit it: the
   // data path runs through them, and a descheduled receive thread stalls a loop as surely as
   // a descheduled loop.
@@ -93,7 +101,10 @@ void ComponentApp::say(const std::string& line) {
 
 void ComponentApp::publish_health(HealthState s, double t) {
   health_msg_.state(static_cast<std::uint8_t>(s));
-  health_msg_.deadline_misses(deadline_misses_);
+  // Live: every reader's count so far (the derived classes add theirs only at the end).
+  std::uint64_t misses = 0;
+  for (const auto& r : reader_registry()) misses += r.second->deadline_misses.load();
+  health_msg_.deadline_misses(std::max(deadline_misses_, misses));
   health_msg_.liveliness_lost(liveliness_lost_);
   health_msg_.safe_episodes(safe_episodes_);
   health_msg_.samples_in(samples_in_);
@@ -140,6 +151,20 @@ int ComponentApp::run() {
   std::int64_t epoch = 0;
   if (!wait_for_start(epoch)) return 3;
   epoch_ns_ = epoch;
+  // The launcher may send commands during the run (a soak's faults). A thread of its own
+  // blocks on stdin, so the loop never reads a pipe; it ends with the process.
+  std::thread([log = log_] {
+    std::string line;
+    while (std::getline(std::cin, line)) {
+      if (line.rfind("MUTE ", 0) == 0) {
+        const double s = std::atof(line.c_str() + 5);
+        if (s > 0.0) {
+          mute_until_ns().store(monotonic_ns() + static_cast<std::int64_t>(s * 1e9));
+          log->warn("muted for {:.3f} s: publishing nothing, staying alive", s);
+        }
+      }
+    }
+  }).detach();
 
   set_minimal_timer_slack();
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_s() * 1e9));
@@ -187,6 +212,12 @@ int ComponentApp::run() {
       js << (i ? ", " : "") << "\"" << transits_[i].first << "\": {\"n\": " << tr.n
          << ", \"min_s\": " << (tr.n ? tr.min_s : 0.0)
          << ", \"mean_s\": " << (tr.n ? tr.sum_s / static_cast<double>(tr.n) : 0.0) << "}";
+    }
+    js << "},\n  \"topic_deadline_misses\": {";
+    const auto& readers = reader_registry();
+    for (std::size_t i = 0; i < readers.size(); ++i) {
+      js << (i ? ", " : "") << "\"" << readers[i].first
+         << "\": " << readers[i].second->deadline_misses.load();
     }
     js << "}" << (stats.empty() ? "" : ",\n") << stats << "\n}\n";
   }

@@ -11,7 +11,7 @@ DeviceHost::DeviceHost(const runtime::Deployment& d, const std::string& name,
       health_in_(ctx(), topic("health"), event()),
       state_out_(ctx(), topic(state_role), periodic()),
       safe_(logger()),
-      table_({"k", "t", "x", "v", "force", "command_seq", "safe"}, ticks()) {
+      table_({"k", "t", "x", "v", "force", "command_seq", "safe", "command_age_ms"}, ticks()) {
   watch_transit(command_role, commands_.transit());
 }
 
@@ -21,12 +21,23 @@ bool DeviceHost::matched_base() const {
 
 std::size_t DeviceHost::take_inputs(double t, DeliveredCommand* out) {
   std::size_t n = 0;
-  const bool fresh = commands_.take() == ReadResult::kNewData;
+  // Only the newest command: one that is older than a command already taken (reordered or
+  // duplicated on the way) is refused here, before it can reach the physics.
+  const bool fresh = commands_.take_newest([](const tether_msgs::Command& c) { return c.seq(); },
+                                           older_) == ReadResult::kNewData;
   if (fresh) {
     count_in();
-    // The relay says when the network delivered it; the physics applies it from then.
-    out[0] = {from_wire(commands_.latest()), commands_.latest().delivered_at()};
-    n = 1;
+    // A command marked safe carries no force and is never applied: the device holds, and the
+    // command in force (the echo the controller measures its round trip on) stays the last
+    // real one. Without this a device whose health view lags applies the controller's
+    // zero-force safe commands, and the controller, restarting after the episode, measures
+    // its round trip on commands its core never issued.
+    commanded_safe_ = commands_.latest().mode() != 0;
+    if (!commanded_safe_) {
+      // The relay says when the network delivered it; the physics applies it from then.
+      out[0] = {from_wire(commands_.latest()), commands_.latest().delivered_at()};
+      n = 1;
+    }
   }
   command_age_.update(fresh, deployment().period_s);
   health_in_.take_each([this](const tether_msgs::ComponentHealth& h) {
@@ -38,10 +49,10 @@ std::size_t DeviceHost::take_inputs(double t, DeliveredCommand* out) {
   const std::uint64_t missed = commands_.status().deadline_misses.load();
   late_ = deployment().dds.safe_on_deadline && (late_ || missed > missed_seen_) && !fresh;
   missed_seen_ = missed;
-  safe_.update(controller_safe_ || stale || late_, t,
-               controller_safe_ ? "the controller is in safe mode"
-               : stale          ? "commands stopped"
-                                : "commands missed their deadline");
+  safe_.update(controller_safe_ || commanded_safe_ || stale || late_, t,
+               controller_safe_ || commanded_safe_ ? "the controller is in safe mode"
+               : stale                             ? "commands stopped"
+                                                   : "commands missed their deadline");
   max_input_age_s_ = command_age_.max_s();
   return n;
 }
@@ -58,15 +69,17 @@ void DeviceHost::publish(long k, double t, const DeviceSample& s) {
     r[4] = s.force;
     r[5] = static_cast<double>(s.command_seq);
     r[6] = safe_.safe() ? 1.0 : 0.0;
+    r[7] = command_age_.seen() ? command_age_.age_s() * 1e3 : 0.0;
   }
 }
 
-std::string DeviceHost::finish_base(const std::string& csv) {
+std::string DeviceHost::finish_base(const std::string& csv, std::uint64_t rejected) {
   deadline_misses_ = commands_.status().deadline_misses.load();
   liveliness_lost_ = commands_.status().liveliness_lost.load();
   safe_episodes_ = safe_.episodes();
   table_.write_csv(csv);
-  return "";
+  return "  \"older_commands_refused\": " + std::to_string(older_) +
+         ",\n  \"rejected_out_of_order\": " + std::to_string(rejected);
 }
 
 MasterApp::MasterApp(const runtime::Deployment& d, const std::string& run_dir)

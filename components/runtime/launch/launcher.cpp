@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <spdlog/spdlog.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -15,12 +16,14 @@
 #include <memory>
 #include <sstream>
 
+#include "runtime/dds/table.h"
 #include "runtime/deployment_topology.h"
 #include "runtime/launch/clock_offsets.h"
 #include "runtime/launch/component_stats.h"
 #include "runtime/launch/host_check.h"
 #include "runtime/launch/merge.h"
 #include "runtime/launch/process_set.h"
+#include "runtime/launch/table_recovery.h"
 #include "runtime/run_folder.h"
 
 namespace tether::launch {
@@ -91,6 +94,38 @@ std::string json_list(const std::vector<std::string>& xs) {
   return s + "]";
 }
 
+class ChildrenControl final : public RunControl {
+ public:
+  explicit ChildrenControl(Children& cs) : cs_(cs) {}
+  bool kill(const std::string& name, int sig) override {
+    ChildProcess* c = find(name);
+    if (!c || !c->running()) return false;
+    c->signal(sig);
+    return true;
+  }
+  bool send(const std::string& name, const std::string& line) override {
+    ChildProcess* c = find(name);
+    return c && c->running() && c->send(line);
+  }
+  pid_t pid(const std::string& name) const override {
+    const ChildProcess* c = find(name);
+    return c && c->running() ? c->pid() : -1;
+  }
+  int restarts(const std::string& name) const override {
+    const ChildProcess* c = find(name);
+    return c ? c->restarts : 0;
+  }
+
+ private:
+  ChildProcess* find(const std::string& name) const {
+    for (auto& c : cs_) {
+      if (c->name() == name) return c.get();
+    }
+    return nullptr;
+  }
+  Children& cs_;
+};
+
 }  // namespace
 
 int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
@@ -113,6 +148,17 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
       << "`, with every --set applied.\n"
       << o.resolved_yaml << "\n";
   }
+
+  // The components' tables live here while they run (dds/table.h); see recover_tables.
+  const std::string spool = dds::table_spool_dir(getpid());
+  fs::create_directories(spool);
+  struct RemoveSpool {
+    std::string dir;
+    ~RemoveSpool() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } remove_spool{spool};
 
   Children cs;
   LogTail tail;
@@ -261,7 +307,11 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
     stopping = true;
     for (auto& x : cs) x->signal(SIGTERM);  // each finishes its tick and writes its files
   };
+  ChildrenControl control(cs);
   while (done < cs.size()) {
+    if (o.hooks.on_tick) {
+      o.hooks.on_tick(static_cast<double>(monotonic_now_ns() - epoch) * 1e-9, control);
+    }
     from_parent.clear();
     for (auto& [c, line] : poll_lines(cs, 5, parent.input(), &from_parent)) {
       if (line == "DONE") ++done;
@@ -336,6 +386,11 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
 
   if (host) {
     // This host's part: its components' files, logs and counters; deploy merges the parts.
+    try {
+      recover_tables(dir, spool);  // what killed processes had recorded
+    } catch (const std::exception& e) {
+      deaths.push_back(e.what());
+    }
     const InterfaceCounters after = read_counters(host->interface);
     std::ofstream h(folder.file("host.json"));
     h << "{\n  \"host\": \"" << host->name << "\",\n  \"address\": \"" << host->address
@@ -356,6 +411,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
 
   runtime::SimResult r;
   try {
+    recover_tables(dir, spool);  // what killed processes had recorded
     r = merge_run(d, dir);
   } catch (const std::exception& e) {
     if (deaths.empty()) deaths.push_back(e.what());
