@@ -166,6 +166,7 @@ class Reader {
     while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       ++received_;
+      transit_.add(info);  // every sample that crossed, older or not
       if (has_ && !(key(scratch_) > key(latest_))) {
         ++older;
         continue;
