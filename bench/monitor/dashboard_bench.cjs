@@ -58,12 +58,11 @@ const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[s.lengt
   await page.goto(url);
   await page.waitForFunction(() => window.__tether && window.__tether.ready, null, { timeout: 60000 });
   await page.selectOption('#window', windowArg);
-  const browserPid = browser.process ? null : null;  // playwright-core hides it: find by parent
+  // Chromium's processes are descendants of this one: the oldest is the browser.
   const chromePids = descendants(process.pid).filter((p) => {
     try { return fs.readFileSync(`/proc/${p}/cmdline`, 'utf8').includes('chromium'); } catch (_) { return false; }
   });
   const rootChrome = Math.min(...chromePids);
-  void browserPid;
   const samples = [];
   let lastFeed = cpuTicks(feed.pid), lastChrome = treeTicks(rootChrome), lastT = Date.now();
   let lastHook = await page.evaluate(() => [window.__tether.frames, window.__tether.renders || 0]);
