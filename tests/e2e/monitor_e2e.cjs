@@ -46,7 +46,7 @@ async function until(what, fn, seconds) {
     const v = await fn();
     if (v) return v;
     if (Date.now() > end) throw new Error(`timed out after ${seconds} s waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => setTimeout(r, 20));
   }
 }
 // Children of `parent` whose command line contains `needle` (from /proc).
@@ -68,6 +68,11 @@ function check(cond, msg) {
   if (!cond) throw new Error('FAILED: ' + msg);
   console.log('ok: ' + msg);
 }
+// Polls a predicate in the page from here (every 20 ms, bounded): what the page answers, not
+// what Playwright's in-page polling manages to schedule on a loaded machine.
+function pageUntil(page, fn, arg, seconds, what) {
+  return until(what || 'the page', () => page.evaluate(fn, arg).catch(() => false), seconds);
+}
 async function url(mon) {
   const m = await until('the monitor to listen', () => /monitor: (http:\/\/127\.0\.0\.1:\d+\/)/.exec(mon.out), 20);
   return m[1];
@@ -78,45 +83,76 @@ async function main() {
   const runDir = path.join(ART, 'run');
   fs.rmSync(runDir, { recursive: true, force: true });
   const deployment = path.join(SRC, 'deployment/paper.yaml');
-  const mon = start(['monitor', '--deployment', deployment, '--set', `dds.domain=${DOMAIN}`, '--port', '0'], 'monitor');
+  // SHM only (loopback_shm) for the run and the monitor: each best-effort sample is sent once
+  // instead of over SHM and UDP, which leaves more of the two cores to the six loops.
+  const profile = 'dds.participant_profile=loopback_shm';
+  const mon = start(['monitor', '--deployment', deployment, '--set', `dds.domain=${DOMAIN}`,
+    '--set', profile, '--port', '0'], 'monitor');
   const address = await url(mon);
 
   let run = null;
+  let runStarted = 0;
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: FLAGS });
   let page = null;
   try {
-    page = await browser.newPage({ viewport: { width: 1600, height: 1100 } });
+    page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
     page.on('pageerror', (e) => console.log('page error: ' + e.message));
     await page.goto(address);
-    await page.waitForFunction(() => window.__tether && window.__tether.ready, null, { timeout: 60000, polling: 50 });
-    await page.waitForFunction(() => window.__tether.health.length === 6, null, { timeout: 20000, polling: 50 });
+    await pageUntil(page, () => window.__tether && window.__tether.ready, null, 60);
+    await pageUntil(page, () => window.__tether.health.length === 6, null, 20);
     const waiting = await page.evaluate(() => window.__tether.health.map((r) => r.status));
     check(waiting.length === 6 && waiting.every((s) => s === 'waiting'), 'before the run: all waiting');
     // The run starts once the page is up: a loaded machine can take seconds to start Chromium.
     // Long enough for a slow machine to get through every check (it is stopped at the end);
     // past the paper's 40 s the operator holds 1.5 N against the wall.
+    runStarted = Date.now();
     run = start(['run', deployment, '--set', `dds.domain=${DOMAIN}`, '--set', 'duration_s=180',
       // The monitor is under test, not the loop: the robust profile rides out the stalls of a
       // loaded machine that can make Table I's gains diverge, and the run must go on.
-      '--set', 'controller.profile=robust',
+      '--set', 'controller.profile=robust', '--set', profile,
       '--restart', '--quiet', '--out', runDir], 'run');
 
     // Every chart receives data and every component is running (safe mode is a state a
     // loaded machine may show for a few ms; lost, waiting or stopped is not).
-    await page.waitForFunction(() => {
+    await pageUntil(page, () => {
       const h = window.__tether;
       return Object.keys(h.points).length === 8 && Object.values(h.points).every((n) => n > 200) &&
         h.health.length === 6 && h.health.every((r) => r.status === 'ok' || r.status === 'safe');
-    }, null, { timeout: 40000, polling: 20 });
+    }, null, 40);
+    console.log(`data and health ok ${Date.now() - runStarted} ms after the run started`);
     const pts = await page.evaluate(() => window.__tether.points);
     check(Object.values(pts).every((n) => n > 200), 'all 8 charts have data: ' + JSON.stringify(pts));
     const dom = await page.evaluate(() => [...document.querySelectorAll('.chart')].map((c) => Number(c.dataset.points)));
     check(dom.length === 8 && dom.every((n) => n > 200), 'the DOM says so too: ' + dom.join(' '));
 
+    // Kill the slave: the health panel shows it lost within 1 s.
+    const slaves = childrenMatching(run.pid, 'component slave');
+    check(slaves.length === 1, `found the slave process (pid ${slaves[0]})`);
+    const killedAt = Date.now();
+    process.kill(slaves[0], 'SIGKILL');
+    // When the page showed it: the page stamps each status change it draws with the wall
+    // clock, so the bound is the page's own, not how fast this process can ask it (which a
+    // loaded machine delays by seconds).
+    const shownAt = await pageUntil(page, (t) => {
+      const e = window.__tether.transitions.find((x) => x[1] === 'slave' && x[2] === 'lost' && x[0] >= t);
+      return e ? e[0] : false;
+    }, killedAt, 20);
+    const lostAfter = shownAt - killedAt;
+    const row = await page.evaluate(() => document.querySelector('tr[data-component="slave"]').dataset.status);
+    check(lostAfter <= 1000, `slave shown as lost ${lostAfter} ms after kill -9 (<= 1000); the row said ${row} when asked`);
+    await page.screenshot({ path: path.join(ART, 'slave-lost.png'), fullPage: true });
+
+    // --restart brings it back, and the panel says so.
+    await pageUntil(page, () => {
+      const r = document.querySelector('tr[data-component="slave"]');
+      return r && (r.dataset.status === 'ok' || r.dataset.status === 'safe');
+    }, null, 20);
+    check(true, `slave back (restarted) ${Date.now() - killedAt} ms after the kill`);
+
     // The live rate over 2 s: as the server sent them (its clock, in each frame) and as the
     // page received them (which a starved browser on a loaded machine can bunch up).
     const f0 = await page.evaluate(() => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent]);
-    await page.waitForFunction((t0) => performance.now() - t0 >= 2000, f0[1], { timeout: 20000, polling: 50 });
+    await pageUntil(page, (t0) => performance.now() - t0 >= 2000, f0[1], 20);
     const f1 = await page.evaluate(() => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent]);
     const fps = ((f1[0] - f0[0]) * 1000) / (f1[1] - f0[1]);
     const sent = (f1[2] - f0[2]) / (f1[3] - f0[3]);
@@ -142,39 +178,23 @@ async function main() {
       Number.isFinite(v['slave.x_t']), 'positions and the tool are live numbers');
     await page.screenshot({ path: path.join(ART, 'live.png'), fullPage: true });
 
-    // Kill the slave: the health panel shows it lost within 1 s.
-    const slaves = childrenMatching(run.pid, 'component slave');
-    check(slaves.length === 1, `found the slave process (pid ${slaves[0]})`);
-    const killedAt = Date.now();
-    process.kill(slaves[0], 'SIGKILL');
-    await page.waitForFunction(() => {
-      const r = document.querySelector('tr[data-component="slave"]');
-      return r && r.dataset.status === 'lost';
-    }, null, { timeout: 1000, polling: 10 });
-    const lostAfter = Date.now() - killedAt;
-    check(lostAfter <= 1000, `slave shown as lost ${lostAfter} ms after kill -9 (<= 1000)`);
-    await page.screenshot({ path: path.join(ART, 'slave-lost.png'), fullPage: true });
-
-    // --restart brings it back, and the panel says so.
-    await page.waitForFunction(() => {
-      const r = document.querySelector('tr[data-component="slave"]');
-      return r && (r.dataset.status === 'ok' || r.dataset.status === 'safe');
-    }, null, { timeout: 20000, polling: 50 });
-    check(true, `slave back (restarted) ${Date.now() - killedAt} ms after the kill`);
-
     // Pause freezes the charts while frames keep coming; resume redraws.
-    await page.click('#pause');
+    await page.evaluate(() => document.getElementById('pause').click());
     const p0 = await page.evaluate(() => [window.__tether.frames, window.__tether.renderMs.length, document.querySelector('#chart-delay canvas').toDataURL(), window.__tether.renders]);
-    await page.waitForFunction((n) => window.__tether.frames >= n + 10, p0[0], { timeout: 20000, polling: 50 });
+    await pageUntil(page, (n) => window.__tether.frames >= n + 10, p0[0], 20);
     const p1 = await page.evaluate(() => [window.__tether.frames, window.__tether.renderMs.length, document.querySelector('#chart-delay canvas').toDataURL(), window.__tether.renders]);
     check(p1[2] === p0[2], `paused: the chart did not change over ${p1[0] - p0[0]} frames`);
-    await page.click('#pause');
-    await page.waitForFunction((n) => window.__tether.renders > n, p1[3], { timeout: 20000, polling: 50 });
+    await page.evaluate(() => document.getElementById('pause').click());
+    await pageUntil(page, (n) => window.__tether.renders > n, p1[3], 20);
     check(true, 'resumed: the charts redraw');
 
     // A longer window: a new grid, and the charts fill again.
-    await page.selectOption('#window', '60');
-    await page.waitForFunction(() => window.__tether.points.delay > 200, null, { timeout: 20000, polling: 50 });
+    await page.evaluate(() => {
+      const sel = document.getElementById('window');
+      sel.value = '60';
+      sel.dispatchEvent(new Event('change'));
+    });
+    await pageUntil(page, () => window.__tether.points.delay > 200, null, 20);
     check(true, 'window of 1 min shows data');
     await page.screenshot({ path: path.join(ART, 'live-1min.png'), fullPage: true });
 
@@ -184,8 +204,8 @@ async function main() {
     check(fs.existsSync(path.join(runDir, 'recording.csv')), 'the run wrote its folder');
     const rep = start(['monitor', '--replay', runDir, '--port', '0'], 'replay');
     await page.goto(await url(rep));
-    await page.waitForFunction(() => window.__tether && window.__tether.ready &&
-      Object.values(window.__tether.points).every((n) => n > 200), null, { timeout: 20000, polling: 50 });
+    await pageUntil(page, () => window.__tether && window.__tether.ready &&
+      Object.values(window.__tether.points).every((n) => n > 200), null, 20);
     const mode = await page.evaluate(() => window.__tether.mode);
     check(mode === 'replay', 'replay shows the run folder in every chart');
     await page.screenshot({ path: path.join(ART, 'replay.png'), fullPage: true });

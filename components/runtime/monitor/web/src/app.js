@@ -198,7 +198,8 @@ function renderHealth(rows) {
   hook.health = rows;
   for (const r of rows) {
     if (lastStatus[r.name] !== r.status) {
-      hook.transitions.push([performance.now() | 0, r.name, r.status]);
+      // Wall-clock ms (Date.now()), so a test can compare with when it did something.
+      hook.transitions.push([Date.now(), r.name, r.status]);
       if (hook.transitions.length > 200) hook.transitions.shift();
       lastStatus[r.name] = r.status;
     }
