@@ -82,6 +82,9 @@ async function main() {
   fs.mkdirSync(ART, { recursive: true });
   const runDir = path.join(ART, 'run');
   fs.rmSync(runDir, { recursive: true, force: true });
+  for (const f of ['live.png', 'slave-lost.png', 'live-1min.png', 'replay.png', 'failure.png']) {
+    fs.rmSync(path.join(ART, f), { force: true });  // no stale artifact from an earlier run
+  }
   const deployment = path.join(SRC, 'deployment/paper.yaml');
   // SHM only (loopback_shm) for the run and the monitor: each best-effort sample is sent once
   // instead of over SHM and UDP, which leaves more of the two cores to the six loops.
