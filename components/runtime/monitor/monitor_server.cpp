@@ -113,8 +113,8 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
             k0 = std::min(st->k_last, Decimator::bucket_of(now - 0.1, b));
           }
           const std::string msg =
-              "data: {\"seq\":" + std::to_string(st->seq++) + ",\"sent\":" +
-              std::to_string(static_cast<double>(monotonic_now_ns()) * 1e-9) +
+              "data: {\"seq\":" + std::to_string(st->seq++) +
+              ",\"sent\":" + std::to_string(static_cast<double>(monotonic_now_ns()) * 1e-9) +
               ",\"reset\":" + (st->first ? "true" : "false") + ",\"frame\":" +
               im->store.frame_json(b, k0, static_cast<std::size_t>(k_now - k0 + 1)) +
               ",\"health\":" + im->store.health_json(monotonic_now_ns()) + "}\n\n";
