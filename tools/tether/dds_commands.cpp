@@ -57,19 +57,27 @@ void on_stop(int) {
   dds::ComponentApp::request_stop();
 }
 
-}  // namespace
-
-int run_run(const RunOptions& o, const std::string& self_exe) {
-  runtime::Deployment d;
-  std::string resolved;
-  if (!load(o.deployment, o.overrides, d, &resolved)) return 2;
-  launch::LaunchOptions lo;
+// What `run`, `launch` and `deploy` hand their launcher alike.
+template <class Command, class Options>
+Options launcher_options(const Command& o, const std::string& self_exe,
+                         const std::string& resolved) {
+  Options lo;
   lo.self_exe = self_exe;
   lo.deployment = o.deployment;
   lo.overrides = o.overrides;
   lo.resolved_yaml = resolved;
   lo.out = o.out;
   lo.restart = o.restart;
+  return lo;
+}
+
+}  // namespace
+
+int run_run(const RunOptions& o, const std::string& self_exe) {
+  runtime::Deployment d;
+  std::string resolved;
+  if (!load(o.deployment, o.overrides, d, &resolved)) return 2;
+  auto lo = launcher_options<RunOptions, launch::LaunchOptions>(o, self_exe, resolved);
   lo.quiet = o.quiet;
   try {
     return launch::run_distributed(d, lo);
@@ -97,13 +105,7 @@ int run_launch(const LaunchHostOptions& o, const std::string& self_exe) {
     std::cerr << "error: " << bad << "\n";
     return 2;
   }
-  launch::LaunchOptions lo;
-  lo.self_exe = self_exe;
-  lo.deployment = o.deployment;
-  lo.overrides = o.overrides;
-  lo.resolved_yaml = resolved;
-  lo.out = o.out;
-  lo.restart = o.restart;
+  auto lo = launcher_options<LaunchHostOptions, launch::LaunchOptions>(o, self_exe, resolved);
   lo.quiet = true;
   lo.host = o.host;
   try {
@@ -124,13 +126,7 @@ int run_deploy(const DeployOptions& o, const std::string& self_exe) {
               << ": deploy needs hosts: (for one machine use `tether run`)\n";
     return 2;
   }
-  launch::DeployOptions lo;
-  lo.self_exe = self_exe;
-  lo.deployment = o.deployment;
-  lo.overrides = o.overrides;
-  lo.resolved_yaml = resolved;
-  lo.out = o.out;
-  lo.restart = o.restart;
+  auto lo = launcher_options<DeployOptions, launch::DeployOptions>(o, self_exe, resolved);
   lo.quiet = o.quiet;
   try {
     return launch::run_deploy(d, lo);

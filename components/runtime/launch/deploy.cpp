@@ -28,8 +28,9 @@ namespace {
 // `timeout_s`; returns its exit status, or -1 when it had to be killed.
 int run_to_file(const std::vector<std::string>& argv, const std::string& out_path,
                 const std::string& err_path, double timeout_s) {
-  std::vector<char*> a;
   std::vector<std::string> copy = argv;
+  std::vector<char*> a;
+  a.reserve(copy.size() + 1);
   for (auto& s : copy) a.push_back(s.data());
   a.push_back(nullptr);
   const pid_t pid = fork();
