@@ -17,6 +17,7 @@ add_executable(tether-unit-tests
   unit/test_monitor_decimator.cpp
   unit/test_relay_faults.cpp
   unit/test_table_recovery.cpp
+  unit/test_controller_refused.cpp
 )
 target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime tether_launch
                       tether_monitor GTest::gtest_main)

@@ -110,6 +110,7 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   ControllerOutput out;
   out.command.seq = static_cast<std::uint64_t>(k);
   out.command.sent_at = t_k;
+  if (in.commands_refused) refused_until_ = t_k;
 
   const bool have = in.master && in.slave && in.master->has_command && in.slave->has_command;
   if (!have) {
@@ -139,6 +140,9 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   const model::KnownDynamics& kd = params_.known;
   double advance = -1.0;  // the core's "one period"
   if (!core_.started() || restart_pending_) {
+    // After a safe-mode restart the history before k holds u_init, which the devices never
+    // applied (they held): nothing before this tick may be identified from.
+    if (restart_pending_) refused_until_ = std::max(refused_until_, t_k - params_.period_s);
     tool_.reset(ms.x, ms.v, ms.force, ss.force);
     const model::Theta learnt = core_.last().theta;
     core_.start(k, core_.started() ? &learnt : nullptr);
@@ -160,7 +164,10 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
     tool_.step(ms.force, ss.force);
   }
   const model::Vec6 X = model::to_state(kd.alpha_p, ms.x, ms.v, ss.x, ss.v, tool_.x(), tool_.v());
-  const model::ControllerStep& s = core_.step(k, X, m_k, advance);
+  // The echo says which command the slave last applied: once it was sent after the last
+  // refused tick, every command in the window behind X_k was applied as the history says.
+  const bool identify = !in.commands_refused && m_measured > refused_until_;
+  const model::ControllerStep& s = core_.step(k, X, m_k, advance, identify);
 
   out.command.f_cs = s.u(0);
   out.command.f_cm = s.u(1);
@@ -179,6 +186,7 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   tm.theta = s.theta;
   tm.y = s.y;
   tm.lambda = s.lambda;
+  tm.identifying = identify;
   out.telemetry = tm;
   return out;
 }

@@ -37,6 +37,11 @@ struct ControllerParams {
 struct ControllerInputs {
   const DeviceSample* master = nullptr;  // newest delivered; nullptr: none ever
   const DeviceSample* slave = nullptr;
+  // The devices do not apply commands this tick: the host is in safe mode, or a device
+  // reported that it holds. Identification then pauses until the devices echo a command
+  // sent after the last such tick, since until then X_k answers to forces the history
+  // does not contain (a holding slave, a force-free master).
+  bool commands_refused = false;
 };
 
 struct ControllerTelemetry {
@@ -53,7 +58,8 @@ struct ControllerTelemetry {
   model::Vec6 xhat = model::Vec6::Zero();  // the prediction X̂(q(t_k))
   model::Theta theta = model::Theta::Zero();
   model::Vec2 y = model::Vec2::Zero();
-  double lambda = 0.0;  // output gain λ used this step (scheduled in the robust profile)
+  double lambda = 0.0;       // output gain λ used this step (scheduled in the robust profile)
+  bool identifying = false;  // θ̂ adapted this step (false from a refused command until its echo)
 };
 
 struct ControllerOutput {
@@ -85,6 +91,7 @@ class Controller {
   double sample_time_ = 0.0;  // p of the newest sample the identification has used
   ControllerTelemetry telemetry_;
   bool restart_pending_ = false;
+  double refused_until_ = -1e300;  // send time of the newest command the devices refused
 };
 
 }  // namespace tether

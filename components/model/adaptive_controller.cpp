@@ -222,7 +222,7 @@ void AdaptivePredictiveController::schedule(long k, double m_k) {
 }
 
 const ControllerStep& AdaptivePredictiveController::step(long k, const Vec6& X, double m_k,
-                                                         double sample_advance_s) {
+                                                         double sample_advance_s, bool identify) {
   if (!started_ || k != k_prev_ + 1) std::abort();  // the host owns the tick; never skip one
   const ControllerGains& g = cfg_.gains;
   clock_scale_ = 1.0;
@@ -243,13 +243,21 @@ const ControllerStep& AdaptivePredictiveController::step(long k, const Vec6& X, 
   } else {
     observe(k, X, m_k);
   }
+  if (!identify) {
+    // The history's commands did not drive the plant: the observer follows the measurement,
+    // so identification resumes from e = 0 instead of the error the wrong forcing built up.
+    xbar_ = X;
+    w_.setZero();
+  }
   const Vec6 e = X - xbar_;
   const Vec6 r = e + w_;
 
   // Projected adaptation (§3.3): clipping the Euler step is the directional projection.
-  const Mat67 Y = model_.regressor(X, piece(jm).u);
-  const Theta step = g.gamma.cwiseProduct(Y.transpose() * g.p.cwiseProduct(r));
-  theta_ = project_step(theta_, cfg_.period_s * clock_scale_ * step, g.theta_min, g.theta_max);
+  if (identify) {
+    const Mat67 Y = model_.regressor(X, piece(jm).u);
+    const Theta step = g.gamma.cwiseProduct(Y.transpose() * g.p.cwiseProduct(r));
+    theta_ = project_step(theta_, cfg_.period_s * clock_scale_ * step, g.theta_min, g.theta_max);
+  }
   Piece& pk = piece(k);
   model_.build(theta_, pk.A, pk.B, pk.b);
 

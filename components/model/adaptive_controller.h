@@ -101,8 +101,12 @@ class AdaptivePredictiveController {
   // One step at t_k = k Ts with the observed state X_k and the delay argument m_k (already
   // monotonic; the delay model guarantees that). k must advance by exactly one per call.
   // sample_advance_s: how far the sample time p moved since the previous step (used only
-  // with gains.sample_clock; negative means one period).
-  const ControllerStep& step(long k, const Vec6& X, double m_k, double sample_advance_s = -1.0);
+  // with gains.sample_clock; negative means one period). identify = false: the host knows
+  // the commands behind X_k are not the ones in the history (safe mode), so fitting the
+  // model to X_k would learn from a plant driven by something else. θ̂ holds and the
+  // observer X̄ follows the measurement (e = 0, w = 0) until identification resumes.
+  const ControllerStep& step(long k, const Vec6& X, double m_k, double sample_advance_s = -1.0,
+                             bool identify = true);
 
   const ControllerStep& last() const { return out_; }
   std::uint64_t held_count() const { return held_count_; }

@@ -49,6 +49,22 @@ async function until(what, fn, seconds) {
     await new Promise((r) => setTimeout(r, 20));
   }
 }
+// A screenshot of the page, paused while it is taken: on a loaded 2-core machine a page
+// redrawing eight software-rendered charts 20 times a second can starve the capture past
+// playwright's 30 s default (seen in CI). The artifact is wanted, not the redraws.
+async function snap(page, name) {
+  const paused = await page.evaluate(() => {
+    const b = document.getElementById('pause');
+    if (!b || b.hidden || window.__tether.paused) return false;
+    b.click();
+    return true;
+  });
+  try {
+    await page.screenshot({ path: path.join(ART, name), fullPage: true, timeout: 90000 });
+  } finally {
+    if (paused) await page.evaluate(() => document.getElementById('pause').click());
+  }
+}
 // Children of `parent` whose command line contains `needle` (from /proc).
 function childrenMatching(parent, needle) {
   const out = [];
@@ -143,7 +159,7 @@ async function main() {
     const lostAfter = shownAt - killedAt;
     const row = await page.evaluate(() => document.querySelector('tr[data-component="slave"]').dataset.status);
     check(lostAfter <= 1000, `slave shown as lost ${lostAfter} ms after kill -9 (<= 1000); the row said ${row} when asked`);
-    await page.screenshot({ path: path.join(ART, 'slave-lost.png'), fullPage: true });
+    await snap(page, 'slave-lost.png');
 
     // --restart brings it back, and the panel says so; unless the loop, disturbed by the kill
     // on a loaded machine, diverged and the run ended (integration.Kill covers the restart).
@@ -185,7 +201,7 @@ async function main() {
     const v = await page.evaluate(() => window.__tether.last);
     check(Number.isFinite(v['master.x_m']) && Number.isFinite(v['slave.x_s']) &&
       Number.isFinite(v['slave.x_t']), 'positions and the tool are live numbers');
-    await page.screenshot({ path: path.join(ART, 'live.png'), fullPage: true });
+    await snap(page, 'live.png');
 
     // Pause freezes the charts while frames keep coming; resume redraws.
     await page.evaluate(() => document.getElementById('pause').click());
@@ -205,7 +221,7 @@ async function main() {
     });
     await pageUntil(page, () => window.__tether.points.delay > 200, null, 20);
     check(true, 'window of 1 min shows data');
-    await page.screenshot({ path: path.join(ART, 'live-1min.png'), fullPage: true });
+    await snap(page, 'live-1min.png');
 
     // Stop the run (cleanly: it writes its folder) and replay it.
     run.kill('SIGTERM');
@@ -217,7 +233,7 @@ async function main() {
       Object.values(window.__tether.points).every((n) => n > 200), null, 20);
     const mode = await page.evaluate(() => window.__tether.mode);
     check(mode === 'replay', 'replay shows the run folder in every chart');
-    await page.screenshot({ path: path.join(ART, 'replay.png'), fullPage: true });
+    await snap(page, 'replay.png');
   } catch (e) {
     if (page) {
       await page.screenshot({ path: path.join(ART, 'failure.png'), fullPage: true }).catch(() => {});

@@ -125,9 +125,13 @@ void ControllerApp::tick(long k, double t) {
   cmd.seq = static_cast<std::uint64_t>(k);
   cmd.sent_at = t;
   if (!frozen_) {
+    // A device that reports holding (its own safe mode: stale commands, a missed deadline)
+    // refuses commands just as it does in the controller's safe mode.
+    const bool holding = (master_delayed_.has_data() && master_delayed_.latest().mode() != 0) ||
+                         (slave_delayed_.has_data() && slave_delayed_.latest().mode() != 0);
     const ControllerOutput out =
         controller_.step(k, {master_delayed_.has_data() ? &master_ : nullptr,
-                             slave_delayed_.has_data() ? &slave_ : nullptr});
+                             slave_delayed_.has_data() ? &slave_ : nullptr, safe || holding});
     cmd = out.command;
     tm = out.telemetry;
   }

@@ -189,14 +189,17 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
     }
     const double end = std::max(f.end_s(), o.fired_at_s + f.duration_s);
     const double limit = end + f.recover_within_s;
-    // An episode belongs to the latest fault that fired before it began.
+    // An episode belongs to the latest fault that fired before it began. The launcher stamps
+    // a fault with the time it saw after firing it, so a component it killed can have left
+    // its last row a tick or two before that stamp: the next fault owns from there on.
+    const double stamp_slack = 2.0 * period;
     double next_fault = 1e300;
     for (std::size_t j = i + 1; j < spec.faults.size(); ++j) {
       const auto it = fired.find(j);
       const double tj = spec.faults[j].site != FaultSite::kRelay && it != fired.end()
                             ? it->second.first
                             : spec.faults[j].at_s;
-      next_fault = std::min(next_fault, tj);
+      next_fault = std::min(next_fault, tj - stamp_slack);
     }
     o.recovered_at_s = end;
     bool ongoing = false;

@@ -1,0 +1,99 @@
+// While the devices refuse commands (safe mode), the controller must not identify: the
+// plant then answers to a hold the command history does not contain, and fitting θ̂ to it
+// is what drove soaks into divergence after a run of short safe episodes. Identification
+// resumes only once the devices echo a command sent after the last refused tick.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controller/controller.h"
+#include "support/paper.h"
+
+namespace tether {
+namespace {
+
+constexpr double kTs = 1e-3;
+constexpr double kEchoLag = 0.06;  // the echoed command was sent this long before t
+
+// A plausible moving plant that the model does not match exactly, so θ̂ moves when it may.
+struct Plant {
+  DeviceSample master, slave;
+  void at(double t) {
+    master.has_command = slave.has_command = true;
+    master.stamp = slave.stamp = t - kEchoLag / 2;
+    master.x = -0.05 + 0.01 * std::sin(t);
+    slave.x = master.x + 1e-4 * std::cos(3 * t);
+    master.v = slave.v = 0.01 * std::cos(t);
+    master.force = 0.2 * std::sin(2 * t);
+    master.command_sent_at = slave.command_sent_at = t - kEchoLag;
+    master.command_applied_at = slave.command_applied_at = t - kEchoLag / 2;
+  }
+};
+
+class ControllerRefused : public ::testing::Test {
+ protected:
+  ControllerRefused() : d_(test::paper_deployment()), controller_(d_.controller) {}
+  ControllerOutput step(long k, bool refused) {
+    plant_.at(static_cast<double>(k) * kTs);
+    return controller_.step(k, {&plant_.master, &plant_.slave, refused});
+  }
+  runtime::Deployment d_;
+  Controller controller_;
+  Plant plant_;
+};
+
+TEST_F(ControllerRefused, ThetaHoldsUntilTheEchoPassesTheLastRefusedTick) {
+  ControllerOutput out;
+  for (long k = 0; k < 1500; ++k) out = step(k, false);
+  ASSERT_TRUE(out.telemetry.identifying);
+  const model::Theta before = out.telemetry.theta;
+  for (long k = 1500; k < 1600; ++k) out = step(k, false);
+  ASSERT_GT((out.telemetry.theta - before).norm(), 0.0) << "the plant must move θ̂ at all";
+
+  // Refused for 100 ticks: θ̂ stands still.
+  const model::Theta held = out.telemetry.theta;
+  for (long k = 1600; k < 1700; ++k) {
+    out = step(k, true);
+    ASSERT_FALSE(out.telemetry.identifying) << "k = " << k;
+    ASSERT_EQ(out.telemetry.theta, held) << "k = " << k;
+    ASSERT_TRUE(std::isfinite(out.command.f_cm) && std::isfinite(out.command.f_cs));
+  }
+  // Accepted again, but the echo still shows commands sent before tick 1699: still held.
+  long resumed = -1;
+  for (long k = 1700; k < 1900 && resumed < 0; ++k) {
+    out = step(k, false);
+    if (out.telemetry.identifying) {
+      resumed = k;
+    } else {
+      ASSERT_EQ(out.telemetry.theta, held) << "k = " << k;
+    }
+  }
+  // The echo lags 60 ticks: the first command sent after 1699 comes back at 1760.
+  EXPECT_EQ(resumed, 1699 + std::lround(kEchoLag / kTs) + 1);
+  for (long k = resumed + 1; k < resumed + 100; ++k) out = step(k, false);
+  EXPECT_GT((out.telemetry.theta - held).norm(), 0.0) << "identification resumed";
+}
+
+TEST_F(ControllerRefused, ARestartAfterSafeModeIdentifiesOnlyFromItsOwnCommands) {
+  ControllerOutput out;
+  for (long k = 0; k < 1000; ++k) out = step(k, false);
+  ASSERT_TRUE(out.telemetry.identifying);
+  // The host froze the controller through a long episode and restarts it at tick 1500.
+  controller_.suspend();
+  out = step(1500, false);
+  const model::Theta kept = out.telemetry.theta;
+  EXPECT_FALSE(out.telemetry.identifying);
+  long resumed = -1;
+  for (long k = 1501; k < 1700 && resumed < 0; ++k) {
+    out = step(k, false);
+    if (out.telemetry.identifying) {
+      resumed = k;
+    } else {
+      ASSERT_EQ(out.telemetry.theta, kept) << "k = " << k;
+    }
+  }
+  EXPECT_EQ(resumed, 1500 + std::lround(kEchoLag / kTs));
+}
+
+}  // namespace
+}  // namespace tether
