@@ -107,8 +107,7 @@ set_tests_properties(e2e.MonitorInChromium PROPERTIES
 set(TETHER_SOAK_CI_DIR ${CMAKE_BINARY_DIR}/soak-ci)
 add_test(NAME soak.ci COMMAND sh -c
   "rm -rf '${TETHER_SOAK_CI_DIR}' && exec '$<TARGET_FILE:tether>' soak '${PROJECT_SOURCE_DIR}/tests/soak/ci.yaml' --out '${TETHER_SOAK_CI_DIR}'")
-# Labelled `soak`: `.ci/run` leaves them out while the loop diverges after a run of faults in
-# about one CI soak in three (README, Soak tests); `ctest -L soak` runs them.
+# Labelled `soak`, so `ctest -L soak` runs just these two (and `-LE soak` all but them).
 set_tests_properties(soak.ci PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_SETUP soak_ci
                      LABELS soak)
 add_executable(tether-soak-tests soak/test_soak_check.cpp)
