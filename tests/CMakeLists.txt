@@ -19,6 +19,7 @@ add_executable(tether-unit-tests
   unit/test_table_recovery.cpp
   unit/test_controller_refused.cpp
   unit/test_monitor_flow.cpp
+  unit/test_table_spool.cpp
 )
 # The monitor's flow-control test talks HTTP to the real server with cpp-httplib's client.
 find_package(PkgConfig REQUIRED)

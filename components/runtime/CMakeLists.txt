@@ -40,6 +40,7 @@ add_library(tether_launch
   launch/deploy.cpp
   launch/merge.cpp
   launch/table_recovery.cpp
+  launch/table_spool.cpp
 )
 target_link_libraries(tether_launch PUBLIC tether_runtime)
 add_subdirectory(monitor)

@@ -24,6 +24,7 @@
 #include "runtime/launch/merge.h"
 #include "runtime/launch/process_set.h"
 #include "runtime/launch/table_recovery.h"
+#include "runtime/launch/table_spool.h"
 #include "runtime/run_folder.h"
 
 namespace tether::launch {
@@ -150,15 +151,12 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   }
 
   // The components' tables live here while they run (dds/table.h); see recover_tables.
-  const std::string spool = dds::table_spool_dir(getpid());
-  fs::create_directories(spool);
-  struct RemoveSpool {
-    std::string dir;
-    ~RemoveSpool() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } remove_spool{spool};
+  for (const RemovedSpool& r : remove_orphan_spools()) {
+    log->warn("removed {} ({:.0f} MB): the table spool of a launcher that is no longer running",
+              r.dir, r.megabytes);
+  }
+  const TableSpool table_spool(dds::table_spool_dir(getpid()));
+  const std::string& spool = table_spool.dir();
 
   Children cs;
   LogTail tail;
