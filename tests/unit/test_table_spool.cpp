@@ -25,7 +25,7 @@ pid_t dead_pid() {
 }
 
 fs::path spool(const fs::path& root, long pid, bool lock_file, std::size_t bytes = 0) {
-  const fs::path d = root / ("tether-tables-" + std::to_string(pid));
+  fs::path d = root / ("tether-tables-" + std::to_string(pid));
   fs::create_directories(d);
   if (lock_file) std::ofstream(d / ".lock").put('\n');
   if (bytes) std::ofstream(d / "controller-1.rows") << std::string(bytes, 'x');
@@ -52,6 +52,7 @@ TEST(TableSpool, OrphansAreRemovedAndLiveSpoolsKept) {
 
     const std::vector<RemovedSpool> removed = remove_orphan_spools(root.string());
     std::vector<std::string> dirs;
+    dirs.reserve(removed.size());
     for (const RemovedSpool& r : removed) dirs.push_back(r.dir);
     std::sort(dirs.begin(), dirs.end());
     std::vector<std::string> expected = {gone.string(), old_style.string()};

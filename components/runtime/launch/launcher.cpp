@@ -417,6 +417,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   r.diverged = diverged;
   if (diverged) r.diverged_at_s = diverged_at;
   std::vector<std::pair<std::string, std::string>> placement;
+  placement.reserve(names.size());
   for (const auto& n : names) placement.emplace_back(n, "localhost");
   const std::vector<Hop> hops = read_hops(dir);
   std::ostringstream extra;
