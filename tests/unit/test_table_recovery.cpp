@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "runtime/dds/table.h"
 
@@ -19,6 +21,44 @@ std::vector<std::string> lines(const fs::path& p) {
   std::vector<std::string> out;
   for (std::string l; std::getline(in, l);) out.push_back(l);
   return out;
+}
+
+TEST(TableCsv, NumbersAreWrittenAsPrintfTenSignificantDigits) {
+  const fs::path path =
+      fs::path(::testing::TempDir()) / ("tether-table-csv-" + std::to_string(getpid()) + ".csv");
+  const double values[] = {0.0,
+                           -0.0,
+                           0.1,
+                           -1.0 / 3.0,
+                           123456789012.0,
+                           1e-300,
+                           -2.5e-7,
+                           std::numeric_limits<double>::quiet_NaN(),
+                           -std::numeric_limits<double>::infinity(),
+                           1e308,
+                           42.0};
+  constexpr long kRows = 40000;  // more than one 1 MiB buffer of text
+  std::vector<std::string> cols;
+  for (std::size_t c = 0; c < std::size(values); ++c) cols.push_back("c" + std::to_string(c));
+  dds::Table t(cols, kRows);
+  for (long k = 0; k < kRows; ++k) {
+    double* r = t.row(k);
+    for (std::size_t c = 0; c < std::size(values); ++c) r[c] = values[(c + k) % std::size(values)];
+  }
+  ASSERT_TRUE(t.write_csv(path.string()));
+  const std::vector<std::string> got = lines(path);
+  ASSERT_EQ(got.size(), static_cast<std::size_t>(kRows) + 1);
+  EXPECT_EQ(got[0], "c0,c1,c2,c3,c4,c5,c6,c7,c8,c9,c10");
+  for (long k = 0; k < kRows; ++k) {
+    std::string want;
+    char b[64];
+    for (std::size_t c = 0; c < std::size(values); ++c) {
+      std::snprintf(b, sizeof b, "%s%.10g", c ? "," : "", values[(c + k) % std::size(values)]);
+      want += b;
+    }
+    ASSERT_EQ(got[static_cast<std::size_t>(k) + 1], want) << "row " << k;
+  }
+  fs::remove(path);
 }
 
 TEST(TableRecovery, RowsOfAKilledIncarnationAreMergedUnderTheLastOnes) {

@@ -59,7 +59,9 @@ TEST(TableSpool, OrphansAreRemovedAndLiveSpoolsKept) {
     std::sort(expected.begin(), expected.end());
     EXPECT_EQ(dirs, expected);
     for (const RemovedSpool& r : removed) {
-      if (r.dir == gone.string()) EXPECT_NEAR(r.megabytes, 1.0, 0.01);
+      if (r.dir == gone.string()) {
+        EXPECT_NEAR(r.megabytes, 1.0, 0.01);
+      }
     }
     EXPECT_FALSE(fs::exists(gone));
     EXPECT_FALSE(fs::exists(old_style));

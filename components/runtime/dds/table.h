@@ -15,6 +15,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -65,13 +66,31 @@ class Table {
       std::fprintf(f, "%s%s", c ? "," : "", columns_[c].c_str());
     }
     std::fprintf(f, "\n");
+    // std::to_chars, not fprintf: the same text as %.10g, several times faster, and an hour's
+    // controller table is 90 M numbers written after the loop, within the launcher's bound.
+    std::vector<char> buf(1 << 20);
+    const std::size_t room = 32 * columns_.size() + 1;  // a row at most: 10 digits, sign, e-308
+    std::size_t used = 0;
+    bool ok = true;
     for (long k = first_; k < used_; ++k) {
-      for (std::size_t c = 0; c < columns_.size(); ++c) {
-        std::fprintf(f, "%s%.10g", c ? "," : "", data_[stride_ * static_cast<std::size_t>(k) + c]);
+      if (buf.size() - used < room) {
+        ok = ok && std::fwrite(buf.data(), 1, used, f) == used;
+        used = 0;
+        if (buf.size() < room) buf.resize(room);
       }
-      std::fprintf(f, "\n");
+      char* p = buf.data() + used;
+      char* const end = buf.data() + buf.size();
+      for (std::size_t c = 0; c < columns_.size(); ++c) {
+        if (c) *p++ = ',';
+        p = std::to_chars(p, end, data_[stride_ * static_cast<std::size_t>(k) + c],
+                          std::chars_format::general, 10)
+                .ptr;
+      }
+      *p++ = '\n';
+      used = static_cast<std::size_t>(p - buf.data());
     }
-    const bool ok = std::fclose(f) == 0;
+    ok = ok && std::fwrite(buf.data(), 1, used, f) == used;
+    ok = std::fclose(f) == 0 && ok;
     if (ok && mapped_) {
       unlink((file_ + ".rows").c_str());
       unlink((file_ + ".cols").c_str());

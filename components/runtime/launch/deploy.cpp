@@ -224,7 +224,8 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
   double diverged_at = 0.0;
   bool stopped = false;
   const std::int64_t deadline =
-      monotonic_now_ns() + static_cast<std::int64_t>((d.duration_s + 30.0) * 1e9);
+      monotonic_now_ns() +
+      static_cast<std::int64_t>((d.duration_s + 15.0 + finish_allowance_s(d)) * 1e9);
   for (;;) {
     for (auto& [p, line] : poll_lines(procs, 20)) {
       HostRun& h = find(p);
@@ -255,7 +256,9 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
       stopped = true;
     }
     if (monotonic_now_ns() > deadline) {
-      failures.push_back("the run did not finish within its duration + 30 s");
+      failures.push_back("the run did not finish within its duration + " +
+                         std::to_string(static_cast<int>(15.0 + finish_allowance_s(d))) +
+                         " s (stopping, writing the tables and gathering them)");
       break;
     }
   }

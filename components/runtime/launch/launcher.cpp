@@ -297,7 +297,8 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   bool diverged = false;
   double diverged_at = 0.0;
   std::vector<std::string> deaths;
-  const std::int64_t deadline = epoch + static_cast<std::int64_t>((d.duration_s + 15.0) * 1e9);
+  const double allowance = finish_allowance_s(d);
+  const std::int64_t deadline = epoch + static_cast<std::int64_t>((d.duration_s + allowance) * 1e9);
   std::size_t done = 0;
   bool stopping = false;
   const auto stop_components = [&]() {
@@ -359,7 +360,9 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
     if (all_exited) break;
     if (interrupted()) stop_components();
     if (monotonic_now_ns() > deadline) {
-      deaths.push_back("the run did not finish within its duration + 15 s");
+      deaths.push_back("the run did not finish within its duration + " +
+                       std::to_string(static_cast<int>(allowance)) +
+                       " s (stopping and writing the tables)");
       break;
     }
   }

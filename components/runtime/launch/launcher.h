@@ -59,4 +59,11 @@ inline const auto& kComponents = runtime::kComponentNames;
 // or discovery did not complete.
 int run_distributed(const runtime::Deployment& d, const LaunchOptions& o);
 
+// How long after its duration a run may take to end: stopping, then each component writing
+// its table, which grows with the run (an hour's controller CSV is 0.9 GB of text, written
+// by six processes at once on two cores). 15 s, plus 10 s per million ticks.
+inline double finish_allowance_s(const runtime::Deployment& d) {
+  return 15.0 + 10.0 * (d.duration_s / d.period_s) * 1e-6;
+}
+
 }  // namespace tether::launch
