@@ -18,14 +18,10 @@ add_executable(tether-unit-tests
   unit/test_relay_faults.cpp
   unit/test_table_recovery.cpp
   unit/test_controller_refused.cpp
-  unit/test_monitor_flow.cpp
   unit/test_table_spool.cpp
 )
-# The monitor's flow-control test talks HTTP to the real server with cpp-httplib's client.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(tether-unit-tests PRIVATE tether_model tether_runtime tether_launch
-                      tether_monitor PkgConfig::HTTPLIB GTest::gtest_main)
+                      tether_monitor GTest::gtest_main)
 target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-unit-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)

@@ -176,17 +176,12 @@ async function main() {
 
     // The live rate over 2 s: as the server sent them (its clock, in each frame) and as the
     // page received them (which a starved browser on a loaded machine can bunch up).
-    // The server offers a frame every period; it holds one back only while this page is more
-    // than a few frames behind (flow control), so offered = sent + held.
-    const probe = () => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent, window.__tether.held];
-    const f0 = await page.evaluate(probe);
+    const f0 = await page.evaluate(() => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent]);
     await pageUntil(page, (t0) => performance.now() - t0 >= 2000, f0[1], 20);
-    const f1 = await page.evaluate(probe);
+    const f1 = await page.evaluate(() => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent]);
     const fps = ((f1[0] - f0[0]) * 1000) / (f1[1] - f0[1]);
     const sent = (f1[2] - f0[2]) / (f1[3] - f0[3]);
-    const held = (f1[4] - f0[4]) / (f1[3] - f0[3]);
-    check(sent + held >= 20, `live frames offered at ${(sent + held).toFixed(1)} /s (>= 20): ` +
-      `${sent.toFixed(1)} /s sent, ${held.toFixed(1)} /s held for the page; the page received ${fps.toFixed(1)} /s`);
+    check(sent >= 20, `live frames sent at ${sent.toFixed(1)} /s (>= 20); the page received ${fps.toFixed(1)} /s`);
     const render = await page.evaluate(() => [...window.__tether.renderMs].sort((a, b) => a - b));
     console.log(`render time per frame: median ${render[render.length >> 1].toFixed(1)} ms, ` +
       `max ${render[render.length - 1].toFixed(1)} ms over ${render.length} frames`);

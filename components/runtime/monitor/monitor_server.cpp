@@ -10,8 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <map>
-#include <mutex>
 #include <thread>
 
 #include "runtime/monitor/assets.h"
@@ -38,35 +36,11 @@ void bad_request(httplib::Response& res, const std::string& why) {
 
 }  // namespace
 
-// The acknowledgement state of one flow-controlled stream.
-struct StreamCredit {
-  std::atomic<std::int64_t> acked{-1};  // newest frame seq the page applied
-};
-
 struct MonitorServer::Impl {
   explicit Impl(MonitorStore& s) : store(s) {}
   MonitorStore& store;
   httplib::Server svr;
   std::atomic<bool> stopping{false};
-  std::mutex credits_mutex;
-  std::map<std::string, std::shared_ptr<StreamCredit>> credits;  // by stream id
-
-  std::shared_ptr<StreamCredit> open_credit(const std::string& id) {
-    std::lock_guard<std::mutex> lock(credits_mutex);
-    auto c = std::make_shared<StreamCredit>();
-    credits[id] = c;
-    return c;
-  }
-  std::shared_ptr<StreamCredit> find_credit(const std::string& id) {
-    std::lock_guard<std::mutex> lock(credits_mutex);
-    const auto it = credits.find(id);
-    return it == credits.end() ? nullptr : it->second;
-  }
-  void close_credit(const std::string& id, const std::shared_ptr<StreamCredit>& c) {
-    std::lock_guard<std::mutex> lock(credits_mutex);
-    const auto it = credits.find(id);
-    if (it != credits.end() && it->second == c) credits.erase(it);
-  }
 };
 
 MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>(store)) {
@@ -104,22 +78,6 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
         ",\"health\":" + im->store.health_json(monotonic_now_ns()) + "}";
     res.set_content(body, "application/json");
   });
-  svr.Get("/api/ack", [im](const httplib::Request& req, httplib::Response& res) {
-    double seq = 0;
-    if (!req.has_param("id") || !number_param(req, "seq", seq) || seq < 0) {
-      return bad_request(res, "id and seq (a frame number) are required");
-    }
-    const auto c = im->find_credit(req.get_param_value("id"));
-    if (!c) {
-      res.status = 404;
-      return res.set_content("{\"error\":\"no such stream\"}", "application/json");
-    }
-    const auto n = static_cast<std::int64_t>(seq);
-    std::int64_t old = c->acked.load();
-    while (n > old && !c->acked.compare_exchange_weak(old, n)) {
-    }
-    res.status = 204;
-  });
   svr.Get("/api/stream", [this, im](const httplib::Request& req, httplib::Response& res) {
     double b = 0, window = 0;
     if (!number_param(req, "b", b) || !number_param(req, "window", window)) {
@@ -128,34 +86,22 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
     if (!(b > 0) || window < 1 || window > 3600 || window / b > kMaxBuckets) {
       return bad_request(res, "need b > 0, window in [1, 3600] s and at most 20000 buckets");
     }
-    const std::string id = req.has_param("id") ? req.get_param_value("id") : std::string();
-    if (req.has_param("id") && (id.empty() || id.size() > 64)) {
-      return bad_request(res, "id must be 1 to 64 characters");
-    }
-    const std::shared_ptr<StreamCredit> credit = id.empty() ? nullptr : im->open_credit(id);
     struct State {
       std::int64_t k_last = 0;
       bool first = true;
       std::chrono::steady_clock::time_point next = std::chrono::steady_clock::now();
       std::uint64_t seq = 0;
-      std::uint64_t held = 0;  // periods this stream waited for its page
     };
     auto st = std::make_shared<State>();
     res.set_header("Cache-Control", "no-cache");
     res.set_chunked_content_provider(
-        "text/event-stream",
-        [this, im, st, b, window, credit](std::size_t, httplib::DataSink& sink) {
+        "text/event-stream", [this, im, st, b, window](std::size_t, httplib::DataSink& sink) {
           if (im->stopping.load()) return false;
           std::this_thread::sleep_until(st->next);
           st->next += std::chrono::microseconds(static_cast<long>(kFramePeriod_s * 1e6));
           // A frame that fell behind (a stalled client) does not try to catch up in a burst.
           const auto now_tp = std::chrono::steady_clock::now();
           if (st->next < now_tp) st->next = now_tp;
-          if (credit && static_cast<std::int64_t>(st->seq) - credit->acked.load() > kFramesAhead) {
-            held_.fetch_add(1, std::memory_order_relaxed);
-            ++st->held;
-            return true;  // the page is behind: this period's buckets go with the next frame
-          }
           const double now = im->store.latest_time();
           const std::int64_t k_now = Decimator::bucket_of(now, b);
           std::int64_t k0;
@@ -169,7 +115,6 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
           const std::string msg =
               "data: {\"seq\":" + std::to_string(st->seq++) +
               ",\"sent\":" + std::to_string(static_cast<double>(monotonic_now_ns()) * 1e-9) +
-              ",\"held\":" + std::to_string(st->held) +
               ",\"reset\":" + (st->first ? "true" : "false") + ",\"frame\":" +
               im->store.frame_json(b, k0, static_cast<std::size_t>(k_now - k0 + 1)) +
               ",\"health\":" + im->store.health_json(monotonic_now_ns()) + "}\n\n";
@@ -178,9 +123,6 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
           if (!sink.write(msg.data(), msg.size())) return false;
           frames_.fetch_add(1, std::memory_order_relaxed);
           return !im->stopping.load();
-        },
-        [im, id, credit](bool) {
-          if (credit) im->close_credit(id, credit);
         });
   });
 }

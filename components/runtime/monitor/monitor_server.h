@@ -2,19 +2,12 @@
 // (embedded in the binary: works offline, nothing from a CDN) and:
 //   GET /api/meta                     the run: mode, deployment, θ bounds, components
 //   GET /api/range?from=&to=&b=       min/max buckets of width b over [from, to) (replay)
-//   GET /api/stream?b=&window=[&id=]  server-sent events: the last window at once, then
+//   GET /api/stream?b=&window=        server-sent events: the last window at once, then
 //                                     every 30 ms the buckets that changed, and health
-//   GET /api/ack?id=&seq=             the page has applied frame `seq` of stream `id`
 //   GET /api/health                   per-component health now
-// A stream opened with an id is flow-controlled: at most kFramesAhead frames beyond the last
-// acknowledged one are in flight. A page the machine starves (software rendering on a loaded
-// host) then gets fewer, larger frames instead of a queue that grows without bound: unacked,
-// a browser fell 25 s behind the run. Nothing is lost, since a frame carries every bucket
-// since the previous one. Without an id (curl, scripts) frames go out at the full rate.
 #pragma once
 
 #include <atomic>
-#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -31,9 +24,6 @@ class ServerError : public std::runtime_error {
 // Seconds between two live frames (about 33 Hz: above the 20 Hz asked, with room for a
 // late frame on a loaded machine).
 constexpr double kFramePeriod_s = 0.030;
-// Frames in flight beyond the last acknowledged one: 8 periods (240 ms) absorb a page's
-// jitter, so a page that keeps up is never throttled.
-constexpr std::int64_t kFramesAhead = 8;
 
 class MonitorServer {
  public:
@@ -48,14 +38,11 @@ class MonitorServer {
   void serve();  // blocks until stop()
   void stop();
   std::uint64_t frames_sent() const { return frames_.load(); }
-  // Frame periods a flow-controlled stream waited for its page instead of sending.
-  std::uint64_t frames_held() const { return held_.load(); }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::atomic<std::uint64_t> frames_{0};
-  std::atomic<std::uint64_t> held_{0};
 };
 
 }  // namespace tether::monitor

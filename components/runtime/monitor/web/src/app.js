@@ -45,7 +45,7 @@ const THETA_NAMES = ['K1/M1', 'D1/M1', '1/M1', 'fh*/M1', 'K2/M2', 'D2/M2', '1/M2
 // What tests and benchmarks read (the page's state, not a copy of the DOM).
 const hook = {
   frames: 0, fps: 0, points: {}, last: {}, health: [], bytes: 0, renderMs: [], errors: 0,
-  mode: '', paused: false, transitions: [], held: 0,
+  mode: '', paused: false, transitions: [],
 };
 window.__tether = hook;
 hook.renderNow = () => render();
@@ -273,7 +273,6 @@ function onFrame(msg) {
   hook.frames++;
   hook.seq = msg.seq;
   hook.sent = msg.sent;  // the server's clock when it sent the frame [s]
-  hook.held = msg.held;  // frame periods the server waited for this page to catch up
   fpsCount++;
   const now = performance.now();
   if (now - fpsSince >= 1000) {
@@ -293,17 +292,11 @@ function connect() {
   if (source) source.close();
   const b = bucketWidth();
   ring = newRing(b, Math.ceil(windowS / b) + 1);
-  // The stream is flow-controlled: each applied frame is acknowledged, and the server sends
-  // only a few frames ahead of the last one, so a starved page lags by those few, not by a
-  // queue that grows (see monitor_server.h).
-  const id = Math.random().toString(36).slice(2) + Date.now().toString(36);
-  source = new EventSource(`/api/stream?b=${b}&window=${windowS}&id=${id}`);
+  source = new EventSource(`/api/stream?b=${b}&window=${windowS}`);
   source.onmessage = (e) => {
     hook.bytes += e.data.length;
     try {
-      const msg = JSON.parse(e.data);
-      onFrame(msg);
-      fetch(`/api/ack?id=${id}&seq=${msg.seq}`, { cache: 'no-store' }).catch(() => {});
+      onFrame(JSON.parse(e.data));
     } catch (err) {
       hook.errors++;
       console.error(err);
