@@ -134,6 +134,11 @@ void ControllerApp::tick(long k, double t) {
                              slave_delayed_.has_data() ? &slave_ : nullptr, safe || holding});
     cmd = out.command;
     tm = out.telemetry;
+    last_telemetry_ = tm;
+  } else {
+    tm = last_telemetry_;
+    tm.active = false;
+    tm.identifying = false;
   }
   std::uint8_t mode = safe ? 2 : (tm.active ? 1 : 0);
   if (!diverged_) {

@@ -38,6 +38,9 @@ class ControllerApp final : public ComponentApp {
   DeviceSample slave_;
   bool diverged_ = false;
   bool frozen_ = false;
+  // What the core last computed: a frozen controller publishes and records it (inactive)
+  // rather than zeros, which read as a delay and θ̂ dropping to 0.
+  ControllerTelemetry last_telemetry_;
   bool master_lost_ = false;
   bool slave_lost_ = false;
   std::uint64_t master_lost_seen_ = 0;
