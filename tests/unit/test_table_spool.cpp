@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "runtime/dds/table.h"
 #include "runtime/launch/table_spool.h"
 
 namespace tether::launch {
@@ -25,7 +26,7 @@ pid_t dead_pid() {
 }
 
 fs::path spool(const fs::path& root, long pid, bool lock_file, std::size_t bytes = 0) {
-  fs::path d = root / ("tether-tables-" + std::to_string(pid));
+  fs::path d = root / (dds::kTableSpoolPrefix + std::to_string(pid));
   fs::create_directories(d);
   if (lock_file) std::ofstream(d / ".lock").put('\n');
   if (bytes) std::ofstream(d / "controller-1.rows") << std::string(bytes, 'x');
@@ -45,10 +46,10 @@ TEST(TableSpool, OrphansAreRemovedAndLiveSpoolsKept) {
   ASSERT_EQ(::flock(held, LOCK_EX), 0);
   // A launcher between creating its lock file and locking it: running, lock free.
   const fs::path starting = spool(root, getppid(), true);
-  const fs::path not_ours = root / "tether-tables-abc";
+  const fs::path not_ours = root / (std::string(dds::kTableSpoolPrefix) + "abc");
   fs::create_directories(not_ours);
   {
-    const TableSpool live((root / ("tether-tables-" + std::to_string(getpid()))).string());
+    const TableSpool live((root / (dds::kTableSpoolPrefix + std::to_string(getpid()))).string());
 
     const std::vector<RemovedSpool> removed = remove_orphan_spools(root.string());
     std::vector<std::string> dirs;
@@ -70,7 +71,7 @@ TEST(TableSpool, OrphansAreRemovedAndLiveSpoolsKept) {
     EXPECT_TRUE(fs::exists(not_ours));
     EXPECT_TRUE(fs::exists(live.dir()));
   }
-  EXPECT_FALSE(fs::exists(root / ("tether-tables-" + std::to_string(getpid()))))
+  EXPECT_FALSE(fs::exists(root / (dds::kTableSpoolPrefix + std::to_string(getpid()))))
       << "a spool is removed with its launcher";
   ::close(held);
   // Released: now it is an orphan too.

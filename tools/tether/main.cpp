@@ -12,8 +12,16 @@
 #include <unistd.h>
 
 #include <climits>
+#include <string>
 
 namespace {
+
+// This binary's path, for the launcher to start components with (argv[0] if /proc says nothing).
+std::string self_exe(const char* argv0) {
+  char self[PATH_MAX] = {};
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  return n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv0;
+}
 
 int run(int argc, char** argv) {
   for (const char* name : {"sim", "run", "deploy", "monitor", "plot", "soak"})
@@ -135,26 +143,13 @@ int run(int argc, char** argv) {
   if (plot_cmd->parsed()) return tether::cli::run_plot(plot);
   if (soak_cmd->parsed()) {
     if (soak_duration > 0.0) soak.duration = soak_duration;
-    char self[PATH_MAX] = {};
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    return tether::cli::run_soak(soak,
-                                 n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv[0]);
+    return tether::cli::run_soak(soak, self_exe(argv[0]));
   }
   if (sim_cmd->parsed()) return tether::cli::run_sim(sim);
-  if (run_cmd->parsed()) {
-    char self[PATH_MAX] = {};
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    return tether::cli::run_run(run,
-                                n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv[0]);
-  }
+  if (run_cmd->parsed()) return tether::cli::run_run(run, self_exe(argv[0]));
   if (comp_cmd->parsed()) return tether::cli::run_component(comp);
-  if (launch_cmd->parsed() || deploy_cmd->parsed()) {
-    char self[PATH_MAX] = {};
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    const std::string exe = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : argv[0];
-    return launch_cmd->parsed() ? tether::cli::run_launch(lh, exe)
-                                : tether::cli::run_deploy(dep, exe);
-  }
+  if (launch_cmd->parsed()) return tether::cli::run_launch(lh, self_exe(argv[0]));
+  if (deploy_cmd->parsed()) return tether::cli::run_deploy(dep, self_exe(argv[0]));
   return 2;
 }
 

@@ -22,9 +22,12 @@
 
 namespace tether::dds {
 
-// The launcher's spool folder for its components' tables (created and removed by it).
+// The launcher's spool folder for its components' tables (created and removed by it,
+// launch/table_spool.h): <kTableSpoolRoot>/<kTableSpoolPrefix><launcher pid>.
+constexpr const char* kTableSpoolRoot = "/dev/shm";
+constexpr const char* kTableSpoolPrefix = "tether-tables-";
 inline std::string table_spool_dir(long launcher_pid) {
-  return "/dev/shm/tether-tables-" + std::to_string(launcher_pid);
+  return std::string(kTableSpoolRoot) + "/" + kTableSpoolPrefix + std::to_string(launcher_pid);
 }
 
 class Table {

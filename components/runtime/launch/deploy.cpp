@@ -223,9 +223,9 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
   bool diverged = false;
   double diverged_at = 0.0;
   bool stopped = false;
+  const double allowance = 15.0 + finish_allowance_s(d);  // the gather through the runners too
   const std::int64_t deadline =
-      monotonic_now_ns() +
-      static_cast<std::int64_t>((d.duration_s + 15.0 + finish_allowance_s(d)) * 1e9);
+      monotonic_now_ns() + static_cast<std::int64_t>((d.duration_s + allowance) * 1e9);
   for (;;) {
     for (auto& [p, line] : poll_lines(procs, 20)) {
       HostRun& h = find(p);
@@ -257,7 +257,7 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
     }
     if (monotonic_now_ns() > deadline) {
       failures.push_back("the run did not finish within its duration + " +
-                         std::to_string(static_cast<int>(15.0 + finish_allowance_s(d))) +
+                         std::to_string(static_cast<int>(allowance)) +
                          " s (stopping, writing the tables and gathering them)");
       break;
     }

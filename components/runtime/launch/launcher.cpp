@@ -151,7 +151,7 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o) {
   }
 
   // The components' tables live here while they run (dds/table.h); see recover_tables.
-  for (const RemovedSpool& r : remove_orphan_spools()) {
+  for (const RemovedSpool& r : remove_orphan_spools(dds::kTableSpoolRoot)) {
     log->warn("removed {} ({:.0f} MB): the table spool of a launcher that is no longer running",
               r.dir, r.megabytes);
   }

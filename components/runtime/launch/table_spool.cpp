@@ -11,11 +11,12 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "runtime/dds/table.h"
+
 namespace tether::launch {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kPrefix = "tether-tables-";
 constexpr const char* kLockFile = ".lock";
 
 double megabytes_in(const fs::path& dir) {
@@ -70,8 +71,8 @@ std::vector<RemovedSpool> remove_orphan_spools(const std::string& root) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(root, ec)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind(kPrefix, 0) != 0 || !e.is_directory(ec)) continue;
-    if (!orphaned(e.path(), name.substr(std::strlen(kPrefix)))) continue;
+    if (name.rfind(dds::kTableSpoolPrefix, 0) != 0 || !e.is_directory(ec)) continue;
+    if (!orphaned(e.path(), name.substr(std::strlen(dds::kTableSpoolPrefix)))) continue;
     const double mb = megabytes_in(e.path());
     fs::remove_all(e.path(), ec);
     if (!ec) removed.push_back({e.path().string(), mb});

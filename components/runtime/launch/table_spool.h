@@ -31,6 +31,6 @@ struct RemovedSpool {
   std::string dir;
   double megabytes = 0.0;
 };
-std::vector<RemovedSpool> remove_orphan_spools(const std::string& root = "/dev/shm");
+std::vector<RemovedSpool> remove_orphan_spools(const std::string& root);
 
 }  // namespace tether::launch
