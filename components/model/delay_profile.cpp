@@ -150,6 +150,18 @@ std::string ScaledDelay::describe() const {
   return format(factor_) + " x (" + inner_->describe() + ")";
 }
 
+namespace {
+// The steps in one period when the period is a whole number of them (the samples after it
+// repeat those of the first period), else "all of them".
+std::uint64_t period_steps(const DelayProfile& profile, double dt) {
+  constexpr std::uint64_t kAll = std::numeric_limits<std::uint64_t>::max();
+  const double n = profile.period_s() / dt;
+  if (!(n >= 1.0) || n > 1e9) return kAll;
+  const double whole = std::round(n);
+  return std::fabs(n - whole) <= 1e-9 * whole ? static_cast<std::uint64_t>(whole) : kAll;
+}
+}  // namespace
+
 ProfileExtremes sample_extremes(const DelayProfile& profile, double t0, double t1, double dt) {
   require(std::isfinite(t0) && std::isfinite(t1) && std::isfinite(dt),
           "sample_extremes: bounds and step must be finite");
@@ -185,10 +197,11 @@ ProfileExtremes sample_extremes(const DelayProfile& profile, double t0, double t
       out.t_at_max_rate = t;
     }
   };
-  for (std::uint64_t k = 0; k <= steps; ++k) {
+  const std::uint64_t visited = std::min(steps, period_steps(profile, dt));
+  for (std::uint64_t k = 0; k <= visited; ++k) {
     visit(std::min(t0 + static_cast<double>(k) * dt, t1));
   }
-  if (t0 + static_cast<double>(steps) * dt < t1) visit(t1);
+  if (t0 + static_cast<double>(visited) * dt < t1) visit(t1);
   if (value_nan) out.min_value = out.max_value = kNaN;
   return out;
 }

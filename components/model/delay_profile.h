@@ -19,6 +19,9 @@ class DelayProfile {
   virtual double value(double t) const noexcept = 0;  // seconds, >= 0 expected
   virtual double rate(double t) const noexcept = 0;   // d tau / dt
   virtual std::string describe() const = 0;           // human-readable, for logs/summary
+  // P > 0 when value(t + P) = value(t) and rate(t + P) = rate(t) for every t; 0 when the
+  // profile is not known to repeat. sample_extremes() then samples one period, not the run.
+  virtual double period_s() const noexcept { return 0.0; }
 };
 
 class ConstantDelay final : public DelayProfile {
@@ -43,6 +46,7 @@ class CosineDelay final : public DelayProfile {
   double value(double t) const noexcept override;
   double rate(double t) const noexcept override;
   std::string describe() const override;
+  double period_s() const noexcept override { return period_s_; }
 
  private:
   double mean_;
@@ -83,6 +87,7 @@ class TraceDelay final : public DelayProfile {
   double value(double t) const noexcept override;
   double rate(double t) const noexcept override;
   std::string describe() const override;
+  double period_s() const noexcept override { return loop_ ? times_.back() : 0.0; }
 
  private:
   struct Segment {
@@ -107,6 +112,7 @@ class ScaledDelay final : public DelayProfile {
   double value(double t) const noexcept override { return factor_ * inner_->value(t); }
   double rate(double t) const noexcept override { return factor_ * inner_->rate(t); }
   std::string describe() const override;
+  double period_s() const noexcept override { return inner_->period_s(); }
 
  private:
   std::shared_ptr<const DelayProfile> inner_;
@@ -125,6 +131,9 @@ struct ProfileExtremes {
 // Samples t0, t0 + dt, ... and t1 itself. A NaN sample makes the matching field NaN (and
 // t_at_max_rate the first such time) so a check like `max_rate < 1` fails instead of passing.
 // Sampling can miss features narrower than dt, such as a short steep segment of a trace.
+// A periodic profile (period_s() > 0) whose period is a whole number of steps repeats its
+// samples, so only t0 .. t0 + period and t1 are visited: a restarted component validates an
+// hour-long deployment in microseconds, not in the 0.7 s the whole hour's samples took.
 // Throws std::invalid_argument on non-finite bounds, t1 < t0, dt <= 0, or more than 1e9 samples.
 ProfileExtremes sample_extremes(const DelayProfile& profile, double t0, double t1, double dt);
 

@@ -58,6 +58,51 @@ TEST(SampleExtremes, PaperCosineOverFortySecondsHasMaxRatePiOverHundred) {
   EXPECT_NEAR(x.t_at_max_rate, 5.0, 1e-9);  // first of the two peaks, at t = 5 and t = 25
 }
 
+// Counts its samples; periodic with the period given (0: not known to repeat).
+class CountingCosine final : public DelayProfile {
+ public:
+  explicit CountingCosine(double period) : cosine_(0.1, 0.1, 20, 0.3), period_(period) {}
+  double value(double t) const noexcept override {
+    ++calls;
+    return cosine_.value(t);
+  }
+  double rate(double t) const noexcept override { return cosine_.rate(t); }
+  std::string describe() const override { return "counting"; }
+  double period_s() const noexcept override { return period_; }
+  mutable long calls = 0;
+
+ private:
+  CosineDelay cosine_;
+  double period_;
+};
+
+TEST(SampleExtremes, PeriodicProfileSamplesOnePeriodWithTheSameExtremesAsTheWholeHour) {
+  const CountingCosine whole(0.0);
+  const CountingCosine periodic(20.0);
+  const ProfileExtremes a = sample_extremes(whole, 0, 3600, 1e-3);
+  const ProfileExtremes b = sample_extremes(periodic, 0, 3600, 1e-3);
+  EXPECT_EQ(whole.calls, 3'600'001);
+  EXPECT_LE(periodic.calls, 20'002);  // one period, its end and t1
+  EXPECT_NEAR(b.min_value, a.min_value, 1e-15);
+  EXPECT_NEAR(b.max_value, a.max_value, 1e-15);
+  EXPECT_NEAR(b.max_rate, a.max_rate, 1e-15);
+  EXPECT_NEAR(b.t_at_max_rate, a.t_at_max_rate, 1e-9);
+}
+
+TEST(SampleExtremes, PeriodThatIsNotAWholeNumberOfStepsSamplesEverything) {
+  const CountingCosine periodic(20.0005);
+  sample_extremes(periodic, 0, 100, 1e-3);
+  EXPECT_EQ(periodic.calls, 100'001);
+}
+
+TEST(SampleExtremes, ScaledAndLoopedTraceProfilesAreKnownToRepeat) {
+  const auto cosine = std::make_shared<CosineDelay>(0.1, 0.1, 20, 0);
+  EXPECT_EQ(ScaledDelay(cosine, 0.5).period_s(), 20.0);
+  EXPECT_NEAR(TraceDelay({0.1, 0.2, 0.3}, 0.0, true).period_s(), 0.6, 1e-15);
+  EXPECT_EQ(TraceDelay({0.1, 0.2, 0.3}, 0.0, false).period_s(), 0.0);
+  EXPECT_EQ(ExpressionDelay(Expression::compile("0.1")).period_s(), 0.0);
+}
+
 TEST(SampleExtremes, IncludesBothEndpointsEvenWhenStepDoesNotDivideTheSpan) {
   const ExpressionDelay d(Expression::compile("t"));
   const ProfileExtremes x = sample_extremes(d, 1.0, 2.05, 0.1);
