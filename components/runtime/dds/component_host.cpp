@@ -6,8 +6,6 @@
 
 #include <cmath>
 
-#include "runtime/dds/table_last_row.h"
-
 namespace tether::dds {
 namespace {
 
@@ -26,7 +24,7 @@ ComponentHost::ComponentHost(const runtime::Deployment& d, const std::string& in
       health_in_(ctx(), d.dds.topic("health"), d.dds.event_profile),
       safety_(setup_.inputs(), graph().input_max_ages(index()), d.period_s, setup_.logger()),
       signals_out_(ctx(), signals_topic(*d.find(instance)), d.dds.periodic_profile),
-      table_(table_columns(setup_, {}), ticks()) {
+      table_(table_columns(setup_, {}), ticks(), first_row()) {
   connect();
   conditions_.resize(inputs_.size());
   frame_.values().resize(setup_.signals().size());
@@ -201,7 +199,7 @@ void ComponentHost::record(long k, double t) {
 }
 
 void ComponentHost::on_join(long) {
-  const LastRow r = last_recorded_row(table_spool_dir(getppid()), name(), getpid());
+  const LastRow& r = earlier();
   if (r.found) {
     fw::RecordedState s;
     s.k = r.k;

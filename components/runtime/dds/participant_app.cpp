@@ -90,6 +90,7 @@ ParticipantApp::ParticipantApp(const runtime::Deployment& d, const std::string& 
   // launcher that started us; without one (no such folder) they stay in plain memory.
   Table::backing_prefix() =
       table_spool_dir(getppid()) + "/." + name_ + "." + std::to_string(getpid());
+  earlier_ = last_recorded_row(table_spool_dir(getppid()), name_, getpid());
   // Before the participant exists, so Fast DDS's receive and event threads inherit it: the
   // data path runs through them, and a descheduled receive thread stalls a loop as surely as
   // a descheduled loop.

@@ -25,6 +25,7 @@
 #include "runtime/dds/dds_context.h"
 #include "runtime/dds/endpoints.h"
 #include "runtime/dds/periodic_loop.h"
+#include "runtime/dds/table_last_row.h"
 #include "runtime/graph/graph.h"
 #include "runtime/launch/protocol.h"
 #include "tetherPubSubTypes.h"
@@ -73,6 +74,10 @@ class ParticipantApp {
   // Seconds since the run's epoch on this host's clock, now (not the tick's nominal time).
   double clock_s() const { return static_cast<double>(monotonic_ns() - epoch_ns_) * 1e-9; }
   void say(const launch::protocol::Message& m);  // one protocol line to the launcher
+  // What an earlier incarnation of this instance last recorded (found = false on a first
+  // start): a restarted process resumes from it and records from the tick after it.
+  const LastRow& earlier() const { return earlier_; }
+  long first_row() const { return earlier_.found ? earlier_.k + 1 : 0; }
 
   virtual bool is_safe() const { return false; }
   // Fraction of a period after the epoch at which this process ticks.
@@ -112,6 +117,7 @@ class ParticipantApp {
   runtime::Graph graph_;
   std::size_t index_;
   std::shared_ptr<spdlog::logger> log_;
+  LastRow earlier_;
   std::unique_ptr<DdsContext> ctx_;
   std::unique_ptr<HealthWriter> health_;
   tether_msgs::ComponentHealth health_msg_;

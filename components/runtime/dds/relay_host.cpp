@@ -24,7 +24,7 @@ RelayHost::RelayHost(const runtime::Deployment& d, const std::string& instance,
       settings_(host_.settings()),
       stamps_out_(ctx(), stamps_topic(*d.find(instance)), d.dds.periodic_profile),
       table_(relay_columns(*node().setup),
-             static_cast<long>(std::llround(d.duration_s / d.period_s))) {
+             static_cast<long>(std::llround(d.duration_s / d.period_s)), first_row()) {
   const runtime::Graph& g = graph();
   for (const runtime::GraphEdge& e : g.edges()) {
     if (e.relay != index()) continue;

@@ -9,16 +9,26 @@
 // file write-protects its pages for writeback, and the loop would fault (and may wait on the
 // journal) now and then. The mapping is allocated and populated up front, so the loop never
 // faults a page in and the RSS does not creep as the run goes on.
+//
+// A restarted process records from the tick after its predecessor's last row (first_row): it
+// allocates only the rows from there, populates the next kSyncPopulateRows of them before it
+// joins and the rest from a thread of idle priority. An hour's table took the better part
+// of a second to populate, and a restarted device is held all that time.
 #pragma once
 
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace tether::dds {
@@ -39,17 +49,20 @@ class Table {
     return prefix;
   }
 
-  Table(std::vector<std::string> columns, long rows)
+  // Rows 0 .. rows; a restarted process passes the first row it will write.
+  Table(std::vector<std::string> columns, long rows, long first_row = 0)
       : columns_(std::move(columns)),
         stride_(columns_.size() + 1),
         n_(stride_ * static_cast<std::size_t>(rows + 1)) {
-    if (!backing_prefix().empty()) map(backing_prefix());
+    if (!backing_prefix().empty()) map(backing_prefix(), std::clamp(first_row, 0L, rows));
     if (!data_) {
       heap_.assign(n_, 0.0);
       data_ = heap_.data();
     }
   }
   ~Table() {
+    stop_populating_.store(true);
+    if (populator_.joinable()) populator_.join();
     if (mapped_) munmap(data_, n_ * sizeof(double));
   }
   Table(const Table&) = delete;
@@ -112,17 +125,27 @@ class Table {
   }
 
  private:
-  void map(const std::string& prefix) {
+  static constexpr std::size_t kSyncPopulateRows = 5000;  // 5 s at 1 kHz, before the join
+  static constexpr std::size_t kPopulateChunk = 1 << 20;
+
+  void map(const std::string& prefix, long first_row) {
     static int count = 0;
     file_ = prefix + (count++ ? "." + std::to_string(count) : "");
     const std::size_t bytes = n_ * sizeof(double);
     const int fd = open((file_ + ".rows").c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) return;
-    if (posix_fallocate(fd, 0, static_cast<off_t>(bytes)) == 0) {
-      void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, fd, 0);
+    // Rows before first_row stay a hole: never written, read back as zeros (uncommitted).
+    const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    const std::size_t from =
+        stride_ * sizeof(double) * static_cast<std::size_t>(first_row) / page * page;
+    if (ftruncate(fd, static_cast<off_t>(bytes)) == 0 &&
+        posix_fallocate(fd, static_cast<off_t>(from), static_cast<off_t>(bytes - from)) == 0) {
+      const int populate = first_row == 0 ? MAP_POPULATE : 0;
+      void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | populate, fd, 0);
       if (p != MAP_FAILED) {
         data_ = static_cast<double*>(p);
         mapped_ = true;
+        if (first_row > 0) populate_from(from, bytes);
       }
     }
     close(fd);
@@ -139,6 +162,23 @@ class Table {
     }
   }
 
+  // Populates [from, bytes) of the mapping: the first rows now, the rest on a thread that
+  // only runs when nothing else wants the CPU. madvise leaves the contents alone, so the
+  // loop may write rows meanwhile; a page it reaches first just faults in.
+  void populate_from(std::size_t from, std::size_t bytes) {
+    char* base = reinterpret_cast<char*>(data_);
+    const std::size_t now = std::min(bytes, from + kSyncPopulateRows * stride_ * sizeof(double));
+    madvise(base + from, now - from, MADV_POPULATE_WRITE);
+    if (now == bytes) return;
+    populator_ = std::thread([this, base, now, bytes] {
+      sched_param sp{};
+      pthread_setschedparam(pthread_self(), SCHED_IDLE, &sp);
+      for (std::size_t at = now; at < bytes && !stop_populating_.load(); at += kPopulateChunk) {
+        madvise(base + at, std::min(kPopulateChunk, bytes - at), MADV_POPULATE_WRITE);
+      }
+    });
+  }
+
   std::vector<std::string> columns_;
   std::size_t stride_;
   std::size_t n_;
@@ -148,6 +188,8 @@ class Table {
   std::string file_;
   long used_ = 0;
   long first_ = 1L << 62;  // a restarted component records from the tick it joined at
+  std::thread populator_;
+  std::atomic<bool> stop_populating_{false};
 };
 
 }  // namespace tether::dds

@@ -28,10 +28,17 @@ LastRow last_row_of(const fs::path& rows) {
   std::FILE* f = std::fopen(rows.c_str(), "rb");
   if (!f) return r;
   const std::size_t stride = cols.size() + 1;
-  std::vector<double> row(stride);
+  // Many rows per read: an hour's table is 3.6 M of them, and a restart waits for this.
+  constexpr std::size_t kRowsPerRead = 8192;
+  std::vector<double> chunk(stride * kRowsPerRead);
   std::vector<double> best;
-  while (std::fread(row.data(), sizeof(double), stride, f) == stride) {
-    if (row[stride - 1] == 1.0 && (best.empty() || row[0] > best[0])) best = row;
+  for (std::size_t n; (n = std::fread(chunk.data(), sizeof(double) * stride, kRowsPerRead, f));) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* row = &chunk[i * stride];
+      if (row[stride - 1] == 1.0 && (best.empty() || row[0] > best[0])) {
+        best.assign(row, row + stride);
+      }
+    }
   }
   std::fclose(f);
   if (best.empty()) return r;
