@@ -34,9 +34,12 @@ class AdaptiveMpcComponent : public fw::Component {
   }
 
   void step(const fw::Tick& tick) override {
-    if (tick.safe && tick.safe_for_s >= kRestartAfter_s) frozen_ = true;
+    if (tick.safe && tick.safe_for_s >= kRestartAfter_s && !frozen_) {
+      frozen_ = true;
+      frozen_since_ = tick.t - tick.safe_for_s;
+    }
     if (!tick.safe && was_safe_ && frozen_) {
-      controller_.suspend();
+      controller_.suspend(frozen_since_);
       frozen_ = false;
     }
     was_safe_ = tick.safe;
@@ -134,6 +137,7 @@ class AdaptiveMpcComponent : public fw::Component {
   fw::In<DeviceSample>& slave_alive_;
   fw::Out<CommandSample>& command_;
   bool frozen_ = false;
+  double frozen_since_ = 0.0;  // when the safe episode that froze the core began
   bool was_safe_ = false;
   // What the core last computed: a frozen controller publishes and records it (inactive)
   // rather than zeros, which read as a delay and theta dropping to 0.

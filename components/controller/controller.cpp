@@ -114,7 +114,9 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   if (in.commands_refused) refused_until_ = t_k;
 
   const bool have = in.master && in.slave && in.master->has_command && in.slave->has_command;
-  if (!have) {
+  const bool after_outage = !suspended_ || (have && in.master->stamp > suspended_since_ &&
+                                            in.slave->stamp > suspended_since_);
+  if (!have || !after_outage) {
     // Nothing has made the round trip yet: keep sending the command the devices started with,
     // which is also what the controller's history assumes (docs/design/controller-math.md,
     // "Initial state"). A device that restarted
@@ -125,7 +127,9 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
     if (core_.started()) restart_pending_ = true;
     out.command.f_cs = u(0);
     out.command.f_cm = u(1);
-    out.telemetry = telemetry_;
+    out.telemetry = telemetry_;  // the last step's, marked as not running
+    out.telemetry.active = false;
+    out.telemetry.identifying = false;
     return out;
   }
   const DeviceSample& ms = *in.master;
@@ -154,6 +158,7 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
     const model::Theta learnt = core_.last().theta;
     core_.start(k, core_.started() ? &learnt : nullptr);
     restart_pending_ = false;
+    suspended_ = false;
     sample_time_ = ss.stamp;
   } else if (params_.gains.sample_clock) {
     // The synthesized tool lives on the sample clock too: it advances by the periods the

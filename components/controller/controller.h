@@ -73,9 +73,18 @@ class Controller {
   // Tick k at controller time t_k = k * period.
   ControllerOutput step(long k, const ControllerInputs& in);
 
-  // Safe mode: the next active step restarts the core from the measurements of that tick,
-  // keeping θ̂, since the commands in flight no longer describe what the devices did.
-  void suspend() { restart_pending_ = true; }
+  // Safe mode from time `since`: the core restarts, keeping θ̂, since the commands in flight
+  // no longer describe what the devices did. It restarts from the first measurements of
+  // both devices taken after `since`: a delayed sample from before it shows a device as it
+  // was before the outage (a killed one's last state), and starting the core there makes its
+  // first commands pull toward a place the device left long ago. Until then it sends its last
+  // command, as through any gap (in contact, a force-free command would let the wall push
+  // the slave off it).
+  void suspend(double since) {
+    restart_pending_ = true;
+    suspended_ = true;
+    suspended_since_ = since;
+  }
 
   const model::AdaptivePredictiveController& core() const { return core_; }
   const model::RoundTripEstimator& round_trip() const { return round_trip_; }
@@ -91,6 +100,8 @@ class Controller {
   double sample_time_ = 0.0;  // p of the newest sample the identification has used
   ControllerTelemetry telemetry_;
   bool restart_pending_ = false;
+  bool suspended_ = false;         // restart pending after suspend(): wait for fresh samples
+  double suspended_since_ = 0.0;   // samples stamped at or before it are from before the outage
   double refused_until_ = -1e300;  // send time of the newest command the devices refused
 };
 

@@ -100,8 +100,9 @@ TEST_F(ControllerRefused, ARestartAfterSafeModeIdentifiesOnlyFromItsOwnCommands)
   ControllerOutput out;
   for (long k = 0; k < 1000; ++k) out = step(k, false);
   ASSERT_TRUE(out.telemetry.identifying);
-  // The host froze the controller through a long episode and restarts it at tick 1500.
-  controller_.suspend();
+  // The host froze the controller through a long episode from tick 1000 and restarts it at
+  // tick 1500.
+  controller_.suspend(1000 * kTs);
   out = step(1500, false);
   const model::Theta kept = out.telemetry.theta;
   EXPECT_FALSE(out.telemetry.identifying);
@@ -115,6 +116,33 @@ TEST_F(ControllerRefused, ARestartAfterSafeModeIdentifiesOnlyFromItsOwnCommands)
     }
   }
   EXPECT_EQ(resumed, 1500 + std::lround(kEchoLag / kTs));
+}
+
+// After an outage the delayed samples still in flight, and a killed device's last one, show
+// the devices as they were before it: the core restarts only from samples taken after the
+// outage began, and holds its last command until then (the 1-hour soak's controller
+// restarted on the dead master's last sample and pulled toward where it had been).
+TEST_F(ControllerRefused, ARestartAfterSafeModeWaitsForSamplesTakenAfterTheOutageBegan) {
+  ControllerOutput out;
+  for (long k = 0; k < 1000; ++k) out = step(k, false);
+  ASSERT_TRUE(out.telemetry.active);
+  ASSERT_NE(out.command.f_cs, 0.0);
+  const long before = controller_.core().last().k;
+  const CommandSample last = out.command;
+  plant_.at(0.99);
+  const DeviceSample dead_master = plant_.master;  // stamped 0.96 s, before the outage
+  controller_.suspend(1.0);
+  for (long k = 1500; k < 1600; ++k) {
+    plant_.at(static_cast<double>(k) * kTs);
+    out = controller_.step(k, {&dead_master, &plant_.slave, false});
+    ASSERT_EQ(out.command.f_cs, last.f_cs) << "k = " << k;
+    ASSERT_EQ(out.command.f_cm, last.f_cm) << "k = " << k;
+  }
+  EXPECT_EQ(controller_.core().last().k, before) << "the core waited";
+  out = step(1600, false);  // the new master's first sample
+  EXPECT_EQ(controller_.core().last().k, 1600);
+  EXPECT_TRUE(out.telemetry.active);
+  EXPECT_FALSE(out.telemetry.identifying) << "nothing it sent has come back yet";
 }
 
 }  // namespace
