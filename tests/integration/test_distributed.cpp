@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -27,6 +28,7 @@ constexpr int kDomainKillRestart = 43;
 constexpr int kDomainKill = 44;
 constexpr int kDomainDiverge = 45;  // and the next two
 constexpr int kDomainKillMaster = 48;
+constexpr int kDomainKillTwice = 50;
 
 std::string paper_yaml() {
   return test::source_path("deployment/paper.yaml");
@@ -412,6 +414,85 @@ TEST_F(Kill, MasterKilledInContactResumesWhereTheOutagesPhysicsTookIt) {
   // Back under control: every side leaves safe mode by itself.
   EXPECT_TRUE(recovered("controller", 1.5));
   EXPECT_TRUE(recovered("slave", 1.5));
+}
+
+// A component killed -9 twice in one run loses nothing it produced: every row it recorded
+// comes back from its tables in shared memory (table recovery), and no row that was being
+// filled when it died is taken for data. What it produced is known independently: the
+// controller records the stamp of each slave sample it used, dead incarnations' last ones too.
+TEST_F(Kill, SlaveKilledTwiceEveryRowItProducedIsRecoveredAndNoPartialRow) {
+  dir_ = temp_dir("slave-kill-twice");
+  test::Tether run({"run", paper_yaml(), "--quiet", "--out", (dir_ / "run").string(), "--set",
+                    "dds.participant_profile=loopback_udp", "--set",
+                    "dds.domain=" + std::to_string(kDomainKillTwice), "--set", "duration_s=5",
+                    "--restart"});
+  ASSERT_TRUE(run.wait_for("from epoch ", 60)) << run.output();
+  ASSERT_TRUE(run.wait_for("\n", 5));
+  const auto at = run.output().find("from epoch ");
+  const std::int64_t epoch = std::stoll(run.output().substr(at + 11));
+  pid_t killed = 0;
+  for (double at_s : {1.5, 3.0}) {
+    // The slave of now: at the second kill, the process that replaced the first one.
+    std::vector<pid_t> slave;
+    const std::int64_t until = test::monotonic_ns() + 10'000'000'000LL;
+    while ((slave = test::children_matching(run.pid(), "component slave")).size() != 1 ||
+           slave[0] == killed) {
+      ASSERT_LT(test::monotonic_ns(), until) << "no restarted slave";
+      run.wait_for("\x01", 0.01);  // reads the run's output meanwhile
+    }
+    const std::int64_t at_ns = epoch + static_cast<std::int64_t>(at_s * 1e9);
+    timespec ts{at_ns / 1'000'000'000, at_ns % 1'000'000'000};
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+    killed = slave[0];
+    ::kill(killed, SIGKILL);
+  }
+  exit_code_ = run.wait_exit(60);
+  summary_ = test::read_text((dir_ / "run/summary.json").string());
+  ASSERT_EQ(exit_code_, 0) << run.output();
+  EXPECT_EQ(json_number(summary_, "restarts", "slave"), 2) << summary_;
+
+  const std::string slave = (dir_ / "run/slave.csv").string();
+  const auto k = test::csv_column(slave, "k");
+  const auto t = test::csv_column(slave, "t");
+  const auto x = test::csv_column(slave, "x");
+  ASSERT_GT(k.size(), 1000u);
+  std::set<long> ticks;
+  int gaps = 0;
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    // A row is whole: its tick and its time agree (a zeroed or half-written row would not),
+    // and it comes once, after the one before.
+    ASSERT_EQ(k[i], std::round(t[i] / 1e-3)) << "row " << i;
+    if (i > 0) {
+      ASSERT_GT(k[i], k[i - 1]) << "row " << i;
+      if (k[i] - k[i - 1] > 10) ++gaps;
+    }
+    ticks.insert(std::lround(k[i]));
+  }
+  EXPECT_EQ(gaps, 2) << "the two outages";
+  // Every slave sample the controller used is a row of the slave's table.
+  const std::string ctl = (dir_ / "run/controller.csv").string();
+  const auto stamp = test::csv_column(ctl, "sample_stamp");
+  const auto active = test::csv_column(ctl, "active");
+  std::size_t used = 0;
+  for (std::size_t i = 0; i < stamp.size(); ++i) {
+    if (active[i] < 0.5) continue;
+    ++used;
+    ASSERT_EQ(ticks.count(std::lround(stamp[i] / 1e-3)), 1u)
+        << "the controller used the slave's sample of t = " << stamp[i]
+        << " s, which its table lacks";
+  }
+  EXPECT_GT(used, 1000u);
+  // And recording.csv has the slave's rows as its table has them.
+  const std::string rec = (dir_ / "run/recording.csv").string();
+  const auto rt = test::csv_column(rec, "t");
+  const auto rx = test::csv_column(rec, "x_s");
+  std::map<long, double> recorded;
+  for (std::size_t i = 0; i < rt.size(); ++i) recorded[std::lround(rt[i] / 1e-3)] = rx[i];
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const auto it = recorded.find(std::lround(k[i]));
+    ASSERT_NE(it, recorded.end()) << "t = " << t[i];
+    ASSERT_EQ(it->second, x[i]) << "t = " << t[i];
+  }
 }
 
 class ConstantDelayRun : public ::testing::TestWithParam<std::pair<const char*, int>> {};

@@ -143,6 +143,9 @@ void ComponentHost::tick(long k, double t) {
   const bool last = k >= ticks();
   const bool safe = safety_.update(t, conditions_.data(), diverged_ ? kDiverged : nullptr, last);
   component_.step(fw::Tick{k, t, safe, safety_.safe_for_s(t), last});
+  // Recorded before anything leaves: a kill between the two then never loses the row of a
+  // sample its consumers got.
+  record(k, t);
   const fw::SampleHeader h{k, safe, t};
   for (Output& out : outputs_) {
     if (!out.port->written()) continue;
@@ -152,7 +155,6 @@ void ComponentHost::tick(long k, double t) {
   }
   check_divergence(t);
   publish_signals(k, t);
-  record(k, t);
   for (std::size_t i = 0; i < safety_.inputs(); ++i) {
     max_input_age_s_ = std::max(max_input_age_s_, safety_.max_age_seen_s(i));
   }

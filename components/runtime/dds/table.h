@@ -11,24 +11,22 @@
 // faults a page in and the RSS does not creep as the run goes on.
 //
 // A restarted process records from the tick after its predecessor's last row (first_row): it
-// allocates only the rows from there, populates the next kSyncPopulateRows of them before it
-// joins and the rest from a thread of idle priority. An hour's table took the better part
-// of a second to populate, and a restarted device is held all that time.
+// allocates and populates only the rows from there, before it joins. Not in the background:
+// a thread of idle priority doing it during the run was starved for minutes (the process's
+// RSS grew by the table long after its warm-up) and, holding the memory map lock while
+// preempted, is the likely cause of the input ages of 9 ms at p99 (3 ms otherwise) in the
+// hour's soak that ran so.
 #pragma once
 
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <cstdio>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace tether::dds {
@@ -61,8 +59,6 @@ class Table {
     }
   }
   ~Table() {
-    stop_populating_.store(true);
-    if (populator_.joinable()) populator_.join();
     if (mapped_) munmap(data_, n_ * sizeof(double));
   }
   Table(const Table&) = delete;
@@ -125,9 +121,6 @@ class Table {
   }
 
  private:
-  static constexpr std::size_t kSyncPopulateRows = 5000;  // 5 s at 1 kHz, before the join
-  static constexpr std::size_t kPopulateChunk = 1 << 20;
-
   void map(const std::string& prefix, long first_row) {
     static int count = 0;
     file_ = prefix + (count++ ? "." + std::to_string(count) : "");
@@ -145,7 +138,9 @@ class Table {
       if (p != MAP_FAILED) {
         data_ = static_cast<double*>(p);
         mapped_ = true;
-        if (first_row > 0) populate_from(from, bytes);
+        // The rows it will write, now (MAP_POPULATE would take the whole file).
+        if (first_row > 0)
+          madvise(reinterpret_cast<char*>(p) + from, bytes - from, MADV_POPULATE_WRITE);
       }
     }
     close(fd);
@@ -162,23 +157,6 @@ class Table {
     }
   }
 
-  // Populates [from, bytes) of the mapping: the first rows now, the rest on a thread that
-  // only runs when nothing else wants the CPU. madvise leaves the contents alone, so the
-  // loop may write rows meanwhile; a page it reaches first just faults in.
-  void populate_from(std::size_t from, std::size_t bytes) {
-    char* base = reinterpret_cast<char*>(data_);
-    const std::size_t now = std::min(bytes, from + kSyncPopulateRows * stride_ * sizeof(double));
-    madvise(base + from, now - from, MADV_POPULATE_WRITE);
-    if (now == bytes) return;
-    populator_ = std::thread([this, base, now, bytes] {
-      sched_param sp{};
-      pthread_setschedparam(pthread_self(), SCHED_IDLE, &sp);
-      for (std::size_t at = now; at < bytes && !stop_populating_.load(); at += kPopulateChunk) {
-        madvise(base + at, std::min(kPopulateChunk, bytes - at), MADV_POPULATE_WRITE);
-      }
-    });
-  }
-
   std::vector<std::string> columns_;
   std::size_t stride_;
   std::size_t n_;
@@ -188,8 +166,6 @@ class Table {
   std::string file_;
   long used_ = 0;
   long first_ = 1L << 62;  // a restarted component records from the tick it joined at
-  std::thread populator_;
-  std::atomic<bool> stop_populating_{false};
 };
 
 }  // namespace tether::dds

@@ -41,19 +41,33 @@ std::size_t count_cols(const std::string& header) {
   return n;
 }
 
+// One CSV line into `r`: exactly r.size() numbers, each taken whole. A line cut short (its
+// writer killed in the middle of it) fails: a number may be cut, or fields missing.
+bool parse_row(const std::string& line, std::vector<double>& r) {
+  const char* p = line.c_str();
+  const char* const stop = p + line.size();
+  for (std::size_t c = 0; c < r.size(); ++c) {
+    char* end = nullptr;
+    r[c] = std::strtod(p, &end);
+    if (end == p) return false;
+    const bool last = c + 1 == r.size();
+    if (last ? end != stop : *end != ',') return false;
+    p = end + 1;
+  }
+  return true;
+}
+
+// The rows of a component's CSV. A process killed while writing it leaves it cut anywhere:
+// only whole lines (ended by a newline) that parse whole are taken; the rest of its rows are
+// in its table file, which it removes only after a complete write.
 void read_csv(const std::string& path, Rows& rows) {
   std::ifstream in(path);
   std::string line;
-  if (!std::getline(in, line)) return;
+  if (!std::getline(in, line) || in.eof()) return;  // not even a whole header
   std::vector<double> r(rows.cols);
-  while (std::getline(in, line)) {
-    const char* p = line.c_str();
-    for (std::size_t c = 0; c < rows.cols; ++c) {
-      char* end = nullptr;
-      r[c] = std::strtod(p, &end);
-      p = *end == ',' ? end + 1 : end;
-    }
-    rows.put(std::lround(r[0]), r.data());
+  // getline at the end of the file without a newline sets eof: that line was cut.
+  while (std::getline(in, line) && !in.eof()) {
+    if (parse_row(line, r)) rows.put(std::lround(r[0]), r.data());
   }
 }
 
