@@ -154,12 +154,13 @@ set_tests_properties(soak.check PROPERTIES FIXTURES_REQUIRED soak_ci TIMEOUT 300
 
 # DDS Security: the keystore (OpenSSL tool as the independent reader), `tether security init`,
 # the DdsContext hook (domain 150), secured peers in separate processes on loopback (domains
-# 151-155) and a loopback capture (domains 156-157; root and tcpdump, skipped otherwise).
+# 151-155), a loopback capture (domains 156-157; root and tcpdump, skipped otherwise) and
+# `tether run` secured from a deployment's keystore (domains 160-164).
 add_executable(tether-security-peer security/security_peer.cpp)
 target_link_libraries(tether-security-peer PRIVATE tether_security tether_idl CLI11::CLI11)
 add_executable(tether-security-tests security/test_keystore.cpp security/test_security_cli.cpp
                security/test_secured_peers.cpp security/test_wire_capture.cpp
-               security/test_dds_context_hook.cpp)
+               security/test_dds_context_hook.cpp security/test_secured_run.cpp)
 target_link_libraries(tether-security-tests PRIVATE tether_security tether_dds tinyxml2::tinyxml2
                       GTest::gtest_main)
 target_include_directories(tether-security-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

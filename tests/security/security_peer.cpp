@@ -241,7 +241,7 @@ int parse_and_run(int argc, char** argv) {
   app.add_option("--qos", o.qos_file)->required();
   app.add_option("--profile", o.profile);
   app.add_option("--data-profile", o.data_profile);
-  app.add_option("--domain", o.domain)->required()->check(CLI::Range(150, 159));
+  app.add_option("--domain", o.domain)->required()->check(CLI::Range(150, 169));
   app.add_option("--keystore", o.keystore);
   app.add_option("--name", o.name);
   app.add_option("--topic", o.topic);

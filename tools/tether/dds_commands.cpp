@@ -10,6 +10,7 @@
 #include "runtime/config/deployment_loader.h"
 #include "runtime/config/deployment_topology.h"
 #include "runtime/dds/participant_app.h"
+#include "runtime/dds/security_access.h"
 #include "runtime/launch/deploy.h"
 #include "runtime/launch/host_check.h"
 #include "runtime/launch/launcher.h"
@@ -17,15 +18,32 @@
 #include "runtime/record/run_inputs.h"
 
 namespace tether::cli {
+
+bool keystore_ok(const std::string& path, const runtime::Deployment& d,
+                 const std::vector<std::string>& participants) {
+  try {
+    dds::check_security(d, participants);
+  } catch (const security::SecurityError& e) {
+    const int line = d.dds.line_of("dds.security");
+    const std::string where = line > 0 ? ":" + std::to_string(line) : line < 0 ? ": --set" : "";
+    std::cerr << "error: " << path << where << ": dds.security.dir: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
 namespace {
 
 // Loads and validates everything `run` and `component` need, QoS profiles included, before
 // any process or file exists. Errors name the file, line and key; returns false on error.
 // `inputs`: the files the run reads, to copy into its folder; `resolved` then names the
 // copies (a host's part of a deploy leaves both to the deploy's folder).
+// `participants`: those whose keys this process will use, checked with `dds.security` on
+// (nullptr: every component instance).
 bool load(const std::string& path, const std::vector<std::string>& overrides,
           runtime::Deployment& d, std::string* resolved,
-          std::vector<runtime::RunInput>* inputs = nullptr) {
+          std::vector<runtime::RunInput>* inputs = nullptr,
+          const std::vector<std::string>* participants = nullptr) {
   try {
     d = runtime::load_deployment(path, overrides);
     if (inputs) {
@@ -58,7 +76,7 @@ bool load(const std::string& path, const std::vector<std::string>& overrides,
     std::cerr << "error: " << path << where << ": " << key << ": " << what << "\n";
     return false;
   }
-  return true;
+  return keystore_ok(path, d, participants ? *participants : dds::instance_names(d));
 }
 
 void on_stop(int) {
@@ -100,7 +118,8 @@ int run_run(const RunOptions& o, const std::string& self_exe) {
 int run_launch(const LaunchHostOptions& o, const std::string& self_exe) {
   runtime::Deployment d;
   std::string resolved;
-  if (!load(o.deployment, o.overrides, d, &resolved)) return 2;
+  const std::vector<std::string> none;  // the host's own keys are checked below
+  if (!load(o.deployment, o.overrides, d, &resolved, nullptr, &none)) return 2;
   const runtime::Host* h = d.topology.find(o.host);
   if (!h) {
     std::string names;
@@ -115,6 +134,11 @@ int run_launch(const LaunchHostOptions& o, const std::string& self_exe) {
     std::cerr << "error: " << bad << "\n";
     return 2;
   }
+  std::vector<std::string> own;
+  for (const auto& c : d.components) {
+    if (d.topology.host_of(c.name) == h) own.push_back(c.name);
+  }
+  if (!keystore_ok(o.deployment, d, own)) return 2;
   auto lo = launcher_options<LaunchHostOptions, launch::LaunchOptions>(o, self_exe, resolved);
   lo.quiet = true;
   lo.host = o.host;
@@ -139,6 +163,7 @@ int run_deploy(const DeployOptions& o, const std::string& self_exe) {
   }
   auto lo = launcher_options<DeployOptions, launch::DeployOptions>(o, self_exe, resolved);
   lo.inputs = inputs;
+  lo.secured = !d.dds.security_dir.empty();
   lo.quiet = o.quiet;
   try {
     return launch::run_deploy(d, lo);
@@ -150,7 +175,8 @@ int run_deploy(const DeployOptions& o, const std::string& self_exe) {
 
 int run_component(const ComponentOptions& o) {
   runtime::Deployment d;
-  if (!load(o.deployment, o.overrides, d, nullptr)) return 2;
+  const std::vector<std::string> own{o.name};
+  if (!load(o.deployment, o.overrides, d, nullptr, nullptr, &own)) return 2;
   struct sigaction sa {};
   sa.sa_handler = on_stop;
   sigaction(SIGINT, &sa, nullptr);

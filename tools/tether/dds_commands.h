@@ -4,7 +4,17 @@
 #include <string>
 #include <vector>
 
+namespace tether::runtime {
+struct Deployment;
+}
+
 namespace tether::cli {
+
+// With `dds.security` set: checks the keystore for these participants before anything
+// starts; on a refusal prints it (the deployment file, the key, the keystore file and the
+// participant) and returns false (the command then exits 2). Without it: true.
+bool keystore_ok(const std::string& deployment_path, const runtime::Deployment& d,
+                 const std::vector<std::string>& participants);
 
 struct RunOptions {
   std::string deployment;

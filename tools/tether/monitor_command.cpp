@@ -10,8 +10,10 @@
 #include <memory>
 #include <thread>
 
+#include "dds_commands.h"
 #include "runtime/config/deployment_loader.h"
 #include "runtime/dds/participant_app.h"
+#include "runtime/dds/security_access.h"
 #include "runtime/monitor/live_source.h"
 #include "runtime/monitor/monitor_server.h"
 #include "runtime/monitor/replay_loader.h"
@@ -54,6 +56,7 @@ int run_monitor(const MonitorOptions& o) {
     try {
       dds::check_profiles(dds::profiles_of(d));
       dds::check_reader_profile(d.dds.qos_file, d.dds.monitor_profile);
+      if (!keystore_ok(o.deployment, d, {dds::kMonitorParticipant})) return 2;
     } catch (const std::exception& e) {
       const std::string what = e.what();
       const bool mon = what.find("'" + d.dds.monitor_profile + "'") != std::string::npos;

@@ -7,8 +7,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "dds_commands.h"
 #include "runtime/config/deployment_loader.h"
 #include "runtime/dds/participant_app.h"
+#include "runtime/dds/security_access.h"
 #include "runtime/launch/launcher.h"
 #include "runtime/record/run_folder.h"
 #include "runtime/record/run_inputs.h"
@@ -83,6 +85,9 @@ int run_soak(const SoakOptions& o, const std::string& self_exe) {
     std::cerr << "error: " << spec.deployment << ": " << e.what() << "\n";
     return 2;
   }
+  std::vector<std::string> participants = dds::instance_names(d);
+  participants.push_back(dds::kSoakParticipant);  // its live view
+  if (o.check.empty() && !keystore_ok(spec.deployment, d, participants)) return 2;
   if (!o.check.empty()) {
     try {
       const soak::SoakResult r = soak::evaluate(spec, o.check);

@@ -27,6 +27,9 @@ struct DdsSettings {
   // Reliable, keep-all: `tether run --lockstep`, where nothing a step needs may be dropped.
   std::string lockstep_profile = "lockstep";
   int domain = 0;
+  // DDS Security: the keystore folder `tether security init` wrote (absolute; given against
+  // the deployment file). Empty: off. Never copied into a run folder.
+  std::string security_dir;
   double discovery_timeout_s = 10.0;
   // Safety: an input older than this puts the affected side in safe mode.
   double max_input_age_s = 0.006;

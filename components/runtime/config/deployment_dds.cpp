@@ -49,8 +49,10 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir, bool ho
     // Line of each key, or -1 when --set gave it (errors then name the --set).
     auto note = [&](const std::string& key) {
       if (!m.has(key)) return;
-      const bool set =
-          top.source().overridden.count("dds." + key) || top.source().overridden.count("dds");
+      bool set = top.source().overridden.count("dds") > 0;
+      for (const std::string& o : top.source().overridden) {
+        set = set || o == "dds." + key || o.rfind("dds." + key + ".", 0) == 0;
+      }
       s.lines.emplace_back("dds." + key, set ? -1 : line(m.yaml()[key]));
     };
     for (const char* k : {"qos_file", "participant_profile", "periodic_profile", "delayed_profile",
@@ -82,6 +84,16 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir, bool ho
       m.fail("domain", "must be a whole number in [0, 232] (got " + to_text(domain) + ")");
     }
     s.domain = static_cast<int>(domain);
+    if (m.has("security")) {
+      note("security");
+      const MapReader sec = m.map("security");
+      const fs::path dir(sec.text("dir"));
+      if (dir.empty()) sec.fail("dir", "must name the keystore folder (tether security init)");
+      s.security_dir =
+          fs::weakly_canonical(fs::absolute(dir.is_absolute() ? dir : fs::path(base_dir) / dir))
+              .string();
+      sec.finish();
+    }
     s.discovery_timeout_s = m.number_or("discovery_timeout_s", s.discovery_timeout_s);
     if (!(s.discovery_timeout_s > 0)) m.fail("discovery_timeout_s", "must be > 0");
     s.max_input_age_s = m.number_or("max_input_age_s", s.max_input_age_s);

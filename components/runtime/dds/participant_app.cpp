@@ -12,6 +12,7 @@
 #include <iostream>
 #include <thread>
 
+#include "runtime/dds/security_access.h"
 #include "runtime/dds/table.h"
 #include "runtime/launch/protocol.h"
 
@@ -28,6 +29,7 @@ DdsProfiles profiles_of(const runtime::Deployment& d, const std::string& instanc
   p.event_profile = d.dds.event_profile;
   p.domain = d.dds.domain;
   p.interface_address = d.dds.interface_address;
+  if (!instance.empty()) p.properties = security_properties(d, instance);
   const runtime::Topology& t = d.topology;
   const runtime::Host* h = instance.empty() ? nullptr : t.host_of(instance);
   if (!h) return p;

@@ -44,7 +44,9 @@ enum class HealthState : std::uint8_t {
 };
 
 // The profiles and network of one instance's participant (its host's, when hosts are
-// declared); `instance` empty: the deployment-wide ones, for checking the profile file.
+// declared), with its DDS Security properties when `dds.security` is set; `instance` may
+// also be an observer (kMonitorParticipant, kSoakParticipant); empty: the deployment-wide
+// profiles, for checking the profile file.
 DdsProfiles profiles_of(const runtime::Deployment& d, const std::string& instance = "");
 
 // The topic an instance publishes its signals on, for the monitor (its `topics.signals`, or

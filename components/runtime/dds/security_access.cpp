@@ -47,4 +47,27 @@ std::vector<security::ParticipantAccess> participant_access(const runtime::Deplo
   return out;
 }
 
+std::vector<std::string> instance_names(const runtime::Deployment& d) {
+  std::vector<std::string> names;
+  for (const auto& c : d.components) names.push_back(c.name);
+  return names;
+}
+
+void check_security(const runtime::Deployment& d, const std::vector<std::string>& participants) {
+  if (d.dds.security_dir.empty() || participants.empty()) return;
+  std::vector<security::ParticipantAccess> expected;
+  for (security::ParticipantAccess& a : participant_access(d)) {
+    if (std::find(participants.begin(), participants.end(), a.name) != participants.end()) {
+      expected.push_back(std::move(a));
+    }
+  }
+  security::check_keystore(d.dds.security_dir, expected, d.dds.domain);
+}
+
+security::Properties security_properties(const runtime::Deployment& d,
+                                         const std::string& participant) {
+  if (d.dds.security_dir.empty()) return {};
+  return security::participant_properties(d.dds.security_dir, participant);
+}
+
 }  // namespace tether::dds

@@ -14,6 +14,7 @@
 #include "model/virtual_tool.h"
 #include "runtime/dds/dds_context.h"
 #include "runtime/dds/participant_app.h"
+#include "runtime/dds/security_access.h"
 #include "runtime/graph/graph.h"
 #include "runtime/record/layout.h"
 #include "tetherPubSubTypes.h"
@@ -119,7 +120,7 @@ struct LiveSource::Impl {
         graph(d),
         layout(d, graph),
         tool(d.recording.tool, d.recording.alpha_f, d.period_s),
-        ctx(dds::profiles_of(d), "tether/monitor") {
+        ctx(dds::profiles_of(d, dds::kMonitorParticipant), "tether/monitor") {
     cmd_egress.resize(kCommandRing);
     cmd_imposed.resize(kCommandRing);
     const auto& p = d.dds.monitor_profile;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "runtime/dds/participant_app.h"
+#include "runtime/dds/security_access.h"
 #include "runtime/graph/graph.h"
 #include "runtime/record/layout.h"
 
@@ -38,7 +39,7 @@ SignalTap tap(dds::DdsContext& ctx, const runtime::Deployment& d, const runtime:
 
 struct LiveView::Impl {
   explicit Impl(const runtime::Deployment& d)
-      : ctx(dds::profiles_of(d), "tether/soak"),
+      : ctx(dds::profiles_of(d, dds::kSoakParticipant), "tether/soak"),
         health(ctx, d.dds.topic("health"), d.dds.event_profile),
         graph(d),
         layout(d, graph),
