@@ -58,6 +58,7 @@ add_library(tether_launch
   launch/upstream.cpp
   launch/run_lifecycle.cpp
   launch/component_members.cpp
+  launch/host_keys.cpp
   launch/host_members.cpp
   launch/discovery_server.cpp
   launch/component_names.cpp

@@ -210,6 +210,74 @@ TEST(Deploy, TwoHostsWithInitialPeers) {
   if (!HasFailure()) fs::remove_all(r.folder.parent_path());
 }
 
+// The names in a folder, sorted ("" when it does not exist).
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+unsigned mode_of(const fs::path& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 ? (st.st_mode & 07777) : 0;
+}
+
+// With dds.security, each host's remote folder holds only its own components' keys while the
+// run is on (the namespaces share this machine's /tmp, so the test sees them), and nothing
+// of them is left anywhere after it, the gathered run folder included.
+TEST(Deploy, SecuredEachHostGetsOnlyItsOwnKeysAndNoneAreLeft) {
+  SKIP_WITHOUT_NETNS();
+  Testbed bed(2, false);
+  ASSERT_TRUE(bed.ok());
+  const fs::path dir = temp_dir("secured");
+  const std::string ks = (dir / "keys").string();
+  test::Tether init({"security", "init", source("deployment/two-hosts.yaml"), "--out", ks});
+  ASSERT_EQ(init.wait_exit(60), 0) << init.output();
+  std::vector<std::string> args = {"deploy",
+                                   source("deployment/two-hosts.yaml"),
+                                   "--quiet",
+                                   "--out",
+                                   (dir / "run").string(),
+                                   "--set",
+                                   "duration_s=3",
+                                   "--set",
+                                   "dds.security.dir=" + ks};
+  for (const auto& s : runners(kTwo)) args.push_back(s);
+  test::Tether t(args);
+  const std::string remote = "/tmp/tether-run-" + std::to_string(t.pid()) + "-";
+  // Bounded: the keys go out before any host's launch starts, and stay for the whole run.
+  const std::int64_t until = test::monotonic_ns() + 60'000'000'000LL;
+  while (!fs::exists(remote + "lab/part") && test::monotonic_ns() < until &&
+         ::kill(t.pid(), 0) == 0) {
+    t.wait_for("\x01", 0.01);  // reads its output meanwhile, 10 ms at a time
+  }
+  const auto ops = names_in(remote + "ops/keys/participants");
+  const auto lab = names_in(remote + "lab/keys/participants");
+  const auto top = names_in(remote + "ops/keys");
+  const unsigned key_mode = mode_of(remote + "lab/keys/participants/slave/key.pem");
+  const unsigned dir_mode = mode_of(remote + "lab/keys");
+  EXPECT_EQ(t.wait_exit(90), 0) << t.output();
+  EXPECT_EQ(ops, (std::vector<std::string>{"controller", "master", "operator"}));
+  EXPECT_EQ(lab, (std::vector<std::string>{"environment", "relay", "slave"}));
+  EXPECT_EQ(top, (std::vector<std::string>{"governance.p7s", "identity_ca.cert.pem", "participants",
+                                           "permissions_ca.cert.pem"}))
+      << "never ca/";
+  EXPECT_EQ(key_mode, 0600u);
+  EXPECT_EQ(dir_mode, 0700u);
+  EXPECT_FALSE(fs::exists(remote + "ops"));
+  EXPECT_FALSE(fs::exists(remote + "lab"));
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "run", ec)) {
+    EXPECT_NE(e.path().filename().string(), "key.pem") << e.path();
+  }
+  const std::string summary = test::read_text((dir / "run/summary.json").string());
+  EXPECT_GT(json_number(summary, "samples_in", "slave"), 1000) << "secured, they matched";
+  EXPECT_EQ(bed.leftovers(), "");
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
 TEST(Deploy, ThreeHostsThroughADiscoveryServerWithMulticastBlocked) {
   SKIP_WITHOUT_NETNS();
   Testbed bed(3, true);

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "runtime/launch/gather.h"
+#include "runtime/launch/host_keys.h"
 #include "runtime/launch/host_members.h"
 #include "runtime/launch/run_lifecycle.h"
 #include "runtime/launch/run_outputs.h"
@@ -41,14 +42,15 @@ std::vector<HostPart> host_parts(const runtime::Deployment& d, const runtime::Ru
   return parts;
 }
 
-// Every host whose launch ran (it said UP) leaves nothing there: its part is copied back when
-// it finished (said DONE), and its folder is removed either way.
+// Every host whose launch ran (it said UP), or that got keys, leaves nothing there: its part
+// is copied back when it finished (said DONE), and its folder is removed either way.
 std::vector<std::string> gather(const runtime::Deployment& d, const std::vector<HostPart>& parts,
-                                const Lifecycle& run, const runtime::RunFolder* folder) {
+                                const Lifecycle& run, const runtime::RunFolder* folder,
+                                std::size_t keyed) {
   std::vector<std::string> failures;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const Member& m = run.members()[i];
-    if (!m.up) continue;
+    if (!m.up && i >= keyed) continue;
     if (folder && m.done) {
       const std::string f = fetch_part(d, parts[i], *folder);
       if (!f.empty()) failures.push_back(f);
@@ -92,15 +94,23 @@ int run_deploy(const runtime::Deployment& d, const DeployOptions& o) {
               runtime::mode_name(d.topology.discovery.mode));
   }
   const auto wall_start = std::chrono::steady_clock::now();
+  // Keys first, host by host; a failure removes what went out and starts nothing.
+  std::size_t keyed = 0;  // the first `keyed` hosts got keys
+  for (; o.secured && keyed < parts.size(); ++keyed) {
+    const std::string f = push_keys(d, parts[keyed]);
+    if (f.empty()) continue;
+    gather(d, parts, run, nullptr, keyed + 1);
+    return refused(d, {f});
+  }
   if (!run.start()) {
-    gather(d, parts, run, nullptr);
+    gather(d, parts, run, nullptr, keyed);
     return refused(d, run.failures());
   }
   if (log) log->info("{}: {} hosts running for {} s", d.name, parts.size(), d.duration_s);
   run.run({});
 
   RunEnd end = run_end(run, 0.0);
-  for (auto& f : gather(d, parts, run, &folder)) end.failures.push_back(std::move(f));
+  for (auto& f : gather(d, parts, run, &folder, keyed)) end.failures.push_back(std::move(f));
   end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return write_deploy_run(d, folder, parts, std::move(end), o.quiet);
 }

@@ -23,6 +23,7 @@ struct DeployOptions {
   std::string out;                        // empty: runs/<deployment>-<UTC>
   bool restart = false;
   bool quiet = false;
+  bool secured = false;  // dds.security on: each host gets its own keys (host_keys.h)
 };
 
 // 0 when every host completed; 1 when a host failed, never came up, or was interrupted.

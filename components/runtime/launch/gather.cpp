@@ -14,8 +14,10 @@
 namespace tether::launch {
 namespace fs = std::filesystem;
 
-int run_to_file(const std::vector<std::string>& argv, const std::string& out_path,
-                const std::string& err_path, double timeout_s) {
+namespace {
+
+int run_with(const std::vector<std::string>& argv, const std::string& in_path,
+             const std::string& out_path, const std::string& err_path, double timeout_s) {
   std::vector<std::string> copy = argv;
   std::vector<char*> a;
   a.reserve(copy.size() + 1);
@@ -27,7 +29,7 @@ int run_to_file(const std::vector<std::string>& argv, const std::string& out_pat
     setpgid(0, 0);
     const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    const int in = open("/dev/null", O_RDONLY);
+    const int in = open(in_path.c_str(), O_RDONLY);
     dup2(in, 0);
     dup2(out, 1);
     dup2(err, 2);
@@ -46,6 +48,18 @@ int run_to_file(const std::vector<std::string>& argv, const std::string& out_pat
     poll(nullptr, 0, 10);
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+int run_to_file(const std::vector<std::string>& argv, const std::string& out_path,
+                const std::string& err_path, double timeout_s) {
+  return run_with(argv, "/dev/null", out_path, err_path, timeout_s);
+}
+
+int run_with_input(const std::vector<std::string>& argv, const std::string& in_path,
+                   const std::string& err_path, double timeout_s) {
+  return run_with(argv, in_path, "/dev/null", err_path, timeout_s);
 }
 
 namespace {

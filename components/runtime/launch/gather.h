@@ -16,6 +16,10 @@ namespace tether::launch {
 int run_to_file(const std::vector<std::string>& argv, const std::string& out_path,
                 const std::string& err_path, double timeout_s);
 
+// The same with its stdin from `in_path` and its stdout discarded.
+int run_with_input(const std::vector<std::string>& argv, const std::string& in_path,
+                   const std::string& err_path, double timeout_s);
+
 // Copies the host's part into <folder>/hosts/NAME and moves its components' tables and
 // stats to the top, where merge and the summary read them. Returns the failure, or "".
 std::string fetch_part(const runtime::Deployment& d, const HostPart& p,

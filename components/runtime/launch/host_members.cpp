@@ -1,6 +1,7 @@
 #include "runtime/launch/host_members.h"
 
 #include "runtime/launch/component_stats.h"
+#include "runtime/launch/host_keys.h"
 #include "runtime/launch/launcher.h"
 
 namespace tether::launch {
@@ -97,6 +98,10 @@ std::unique_ptr<ChildProcess> host_process(const DeployOptions& o, const HostPar
   for (const auto& s : o.overrides) {
     argv.push_back("--set");
     argv.push_back(s);
+  }
+  if (o.secured) {  // its own keys, copied there by push_keys (last: it wins)
+    argv.push_back("--set");
+    argv.push_back("dds.security.dir=" + remote_keys(part));
   }
   auto p = std::make_unique<ChildProcess>(h.name, argv, part.log_path);
   p->set_own_group();
