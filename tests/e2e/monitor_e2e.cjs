@@ -102,9 +102,11 @@ async function main() {
     fs.rmSync(path.join(ART, f), { force: true });  // no stale artifact from an earlier run
   }
   const deployment = path.join(SRC, 'deployment/paper.yaml');
-  // SHM only (loopback_shm) for the run and the monitor: each best-effort sample is sent once
-  // instead of over SHM and UDP, which leaves more of the two cores to the six loops.
-  const profile = 'dds.participant_profile=loopback_shm';
+  // UDP on loopback only (loopback_udp, the default, named here so the run and the monitor
+  // agree): each best-effort sample is sent once, and a restarted process is discovered at
+  // once. SHM only failed that: the slave this test restarts (now within 0.1-1 s of its kill)
+  // matched nothing for 10 s in 1 of 3 runs, its predecessor's SHM ports not yet found dead.
+  const profile = 'dds.participant_profile=loopback_udp';
   const mon = start(['monitor', '--deployment', deployment, '--set', `dds.domain=${DOMAIN}`,
     '--set', profile, '--port', '0'], 'monitor');
   const address = await url(mon);
@@ -152,13 +154,23 @@ async function main() {
     // When the page showed it: the page stamps each status change it draws with the wall
     // clock, so the bound is the page's own, not how fast this process can ask it (which a
     // loaded machine delays by seconds).
-    const shownAt = await pageUntil(page, (t) => {
-      const e = window.__tether.transitions.find((x) => x[1] === 'slave' && x[2] === 'lost' && x[0] >= t);
-      return e ? e[0] : false;
+    // A restart quicker than the health topic's liveliness lease (a restarted process now
+    // joins within 0.1-1 s) replaces the slave's health writer before the old one is lost:
+    // the panel then goes straight to the new incarnation's state, which must be as prompt
+    // and must be the restart the run reports.
+    const [shownAt, shownAs] = await pageUntil(page, (t) => {
+      const e = window.__tether.transitions.find((x) => x[1] === 'slave' && x[0] >= t && x[2] !== 'ok');
+      return e ? [e[0], e[2]] : false;
     }, killedAt, 20);
     const lostAfter = shownAt - killedAt;
     const row = await page.evaluate(() => document.querySelector('tr[data-component="slave"]').dataset.status);
-    check(lostAfter <= 1000, `slave shown as lost ${lostAfter} ms after kill -9 (<= 1000); the row said ${row} when asked`);
+    if (shownAs === 'lost') {
+      check(lostAfter <= 1000, `slave shown as lost ${lostAfter} ms after kill -9 (<= 1000); the row said ${row} when asked`);
+    } else {
+      await until('the run to report the restart', () => run.out.includes('restarting it'), 10);
+      check(lostAfter <= 1000 && run.out.includes(`slave (pid ${slaves[0]}) died`),
+        `slave shown ${shownAs} (its restart, before the old one's lease lapsed) ${lostAfter} ms after kill -9 (<= 1000)`);
+    }
     await snap(page, 'slave-lost.png');
 
     // --restart brings it back, and the panel says so; unless the loop, disturbed by the kill

@@ -124,8 +124,10 @@ TEST(SecuredRun, ControlAnOutsiderReadsAnUnsecuredRun) {
   const Ran run = tether_run(domain, "", tmp / "run");
   const auto seen = outsider_result(spy);
   ASSERT_EQ(run.rc, 0) << run.output;
+  // Any sample proves it: how many depends on when its discovery completed in a 2 s run
+  // (380 of 2000 under a parallel ctest here), which is not what is tested.
   EXPECT_GT(seen.at("endpoints"), 0);
-  EXPECT_GT(seen.at("received"), 1000);
+  EXPECT_GT(seen.at("received"), 0);
 }
 
 // Secured, the paper's run tracks as the same deployment does in the lockstep simulator, as
