@@ -5,8 +5,6 @@
 #include <sys/stat.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "security/support.h"
 #include "support/summary.h"
@@ -34,13 +32,6 @@ std::string make_keystore(const TempDir& tmp, int domain) {
   Tether init({"security", "init", kPaper, "--out", ks, "--set", domain_set(domain)});
   EXPECT_EQ(init.wait_exit(kBound_s), 0) << init.output();
   return ks;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // Any file named key.pem under `dir`.
@@ -104,7 +95,7 @@ TEST(SecuredRun, RunsWithEveryParticipantSecuredAndAnOutsiderGetsNothing) {
   ASSERT_EQ(run.rc, 0) << run.output;
   // Secured, the components discovered and matched each other: the controller's commands
   // reached the devices.
-  const std::string slave = read_file(tmp / "run/slave.json");
+  const std::string slave = read_text(tmp / "run/slave.json");
   EXPECT_GT(json_number(slave, "samples_in"), 1000) << slave;
   EXPECT_EQ(seen.at("participant"), 1);
   EXPECT_EQ(seen.at("endpoints"), 0) << "the outsider learnt of no secured writer or reader";
@@ -140,11 +131,11 @@ TEST(SecuredRun, PaperTracksAsTheSimulatorDoes) {
   const std::string ks = make_keystore(tmp, domain);
   const Ran run = tether_run(domain, ks, tmp / "run", {"--set", "duration_s=20"});
   ASSERT_EQ(run.rc, 0) << run.output;
-  const std::string summary = read_file(tmp / "run/summary.json");
+  const std::string summary = read_text(tmp / "run/summary.json");
   TETHER_SKIP_IF_OVERLOADED(summary);
   Tether sim({"sim", kPaper, "--quiet", "--out", tmp / "sim", "--set", "duration_s=20"});
   ASSERT_EQ(sim.wait_exit(kBound_s), 0) << sim.output();
-  const std::string s = read_file(tmp / "sim/summary.json");
+  const std::string s = read_text(tmp / "sim/summary.json");
   EXPECT_NE(summary.find("\"diverged\": false"), std::string::npos) << summary;
   // The bound of the unsecured deploy test: timing alone separates the two runtimes.
   const double rms = json_number(summary, "rms_xm_minus_xs_m");
