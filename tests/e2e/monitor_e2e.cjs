@@ -158,18 +158,29 @@ async function main() {
     // joins within 0.1-1 s) replaces the slave's health writer before the old one is lost:
     // the panel then goes straight to the new incarnation's state, which must be as prompt
     // and must be the restart the run reports.
-    const [shownAt, shownAs] = await pageUntil(page, (t) => {
-      const e = window.__tether.transitions.find((x) => x[1] === 'slave' && x[0] >= t && x[2] !== 'ok');
-      return e ? [e[0], e[2]] : false;
-    }, killedAt, 20);
-    const lostAfter = shownAt - killedAt;
+    // It may also come back in the state it had, with no transition to draw: then the run's
+    // report of the restart is what tells, and the row must show it running.
+    const died = `slave (pid ${slaves[0]}) died`;
+    const seen = await until('the page to show the kill, or the run to report the restart', async () => {
+      const e = await page.evaluate((t) => {
+        const x = window.__tether.transitions.find((y) => y[1] === 'slave' && y[0] >= t && y[2] !== 'ok');
+        return x ? [x[0], x[2]] : false;
+      }, killedAt).catch(() => false);
+      if (e) return e;
+      return run.out.includes(died) && Date.now() - killedAt > 1500 ? [null, 'unchanged'] : false;
+    }, 20);
+    const [shownAt, shownAs] = seen;
     const row = await page.evaluate(() => document.querySelector('tr[data-component="slave"]').dataset.status);
     if (shownAs === 'lost') {
+      const lostAfter = shownAt - killedAt;
       check(lostAfter <= 1000, `slave shown as lost ${lostAfter} ms after kill -9 (<= 1000); the row said ${row} when asked`);
+    } else if (shownAs === 'unchanged') {
+      check(run.out.includes(died) && (row === 'ok' || row === 'safe'),
+        `slave restarted before it could be lost: the run reported it, the row says ${row}`);
     } else {
-      await until('the run to report the restart', () => run.out.includes('restarting it'), 10);
-      check(lostAfter <= 1000 && run.out.includes(`slave (pid ${slaves[0]}) died`),
-        `slave shown ${shownAs} (its restart, before the old one's lease lapsed) ${lostAfter} ms after kill -9 (<= 1000)`);
+      const after = shownAt - killedAt;
+      check(after <= 1000 && run.out.includes(died),
+        `slave shown ${shownAs} (its restart, before the old one's lease lapsed) ${after} ms after kill -9 (<= 1000)`);
     }
     await snap(page, 'slave-lost.png');
 
