@@ -96,7 +96,9 @@ TEST(SecuredRun, RunsWithEveryParticipantSecuredAndAnOutsiderGetsNothing) {
   // Secured, the components discovered and matched each other: the controller's commands
   // reached the devices.
   const std::string slave = read_text(tmp / "run/slave.json");
-  EXPECT_GT(json_number(slave, "samples_in"), 1000) << slave;
+  // Any sample proves they matched; how many depends on how long secured discovery took in
+  // a 2 s run (884 of 4000 under a parallel ctest in CI).
+  EXPECT_GT(json_number(slave, "samples_in"), 0) << slave;
   EXPECT_EQ(seen.at("participant"), 1);
   EXPECT_EQ(seen.at("endpoints"), 0) << "the outsider learnt of no secured writer or reader";
   EXPECT_EQ(seen.at("received"), 0);
