@@ -1,54 +1,26 @@
 // End to end in headless Chromium: a real `tether run` (six processes on loopback), a real
-// `tether monitor`, the real page. Checks that every chart receives data at >= 20 frames/s,
-// that the measured round trip agrees with the one the relay imposed, that pause freezes the
-// charts, that a slave killed with -9 shows as lost within 1 s (and back after --restart),
-// and that --replay of the finished run folder shows it. Screenshots go to ARTIFACTS.
-// Every wait is bounded. Exit 0 pass, 1 fail, 77 skip (no Chromium).
+// `tether monitor`, the real page. Checks that every chart receives data and the page every
+// frame the server sent, in order; that the measured round trip agrees with the one the relay
+// imposed; that pause holds back redraws that would have happened and resume brings them
+// back; that a slave killed with -9 shows as lost within 1 s on the server's clock, in the
+// first frame that said so (or as its restart, when that comes first), and back after
+// --restart; that what the page assembled equals /api/range once the run stopped; and that
+// --replay of the finished run folder shows it. Screenshots go to ARTIFACTS. Every wait is
+// bounded. Exit 0 pass, 1 fail, 77 skip (no Chromium).
 'use strict';
 const fs = require('fs');
 const path = require('path');
-const { spawn } = require('child_process');
+const t = require('./support.cjs');
 
 const BIN = process.env.TETHER_BIN;
 const SRC = process.env.TETHER_SOURCE_DIR;
 const ART = process.env.ARTIFACTS;
 const DOMAIN = process.env.DOMAIN || '221';
-const CHROMIUM = '/usr/bin/chromium';
-const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const chromium = t.chromiumOrSkip();
+const { check, until, pageUntil } = t;
+const start = (args, name) => t.start(BIN, args, name);
+const url = t.monitorUrl;
 
-if (!fs.existsSync(CHROMIUM)) {
-  console.log(`SKIP: ${CHROMIUM} not found (tools/setup.sh installs Debian's chromium)`);
-  process.exit(77);
-}
-let chromium;
-try {
-  ({ chromium } = require('playwright-core'));
-} catch (e) {
-  console.log('SKIP: playwright-core not installed (the build runs npm ci): ' + e.message);
-  process.exit(77);
-}
-
-const children = [];
-function start(args, name) {
-  const p = spawn(BIN, args, { stdio: ['ignore', 'pipe', 'pipe'] });
-  p.out = '';
-  p.stdout.on('data', (d) => { p.out += d; });
-  p.stderr.on('data', (d) => { p.out += d; });
-  p.exited = new Promise((res) => p.on('exit', (code, sig) => res({ code, sig })));
-  p.label = name;
-  children.push(p);
-  return p;
-}
-async function until(what, fn, seconds) {
-  const end = Date.now() + seconds * 1000;
-  for (;;) {
-    const v = await fn();
-    if (v) return v;
-    if (Date.now() > end) throw new Error(`timed out after ${seconds} s waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 20));
-  }
-}
 // A screenshot of the page, paused while it is taken: on a loaded 2-core machine a page
 // redrawing eight software-rendered charts 20 times a second can starve the capture past
 // playwright's 30 s default (seen in CI). The artifact is wanted, not the redraws.
@@ -80,19 +52,6 @@ function childrenMatching(parent, needle) {
   }
   return out;
 }
-function check(cond, msg) {
-  if (!cond) throw new Error('FAILED: ' + msg);
-  console.log('ok: ' + msg);
-}
-// Polls a predicate in the page from here (every 20 ms, bounded): what the page answers, not
-// what Playwright's in-page polling manages to schedule on a loaded machine.
-function pageUntil(page, fn, arg, seconds, what) {
-  return until(what || 'the page', () => page.evaluate(fn, arg).catch(() => false), seconds);
-}
-async function url(mon) {
-  const m = await until('the monitor to listen', () => /monitor: (http:\/\/127\.0\.0\.1:\d+\/)/.exec(mon.out), 20);
-  return m[1];
-}
 
 async function main() {
   fs.mkdirSync(ART, { recursive: true });
@@ -113,7 +72,7 @@ async function main() {
 
   let run = null;
   let runStarted = 0;
-  const browser = await chromium.launch({ executablePath: CHROMIUM, args: FLAGS });
+  const browser = await t.launch(chromium);
   let page = null;
   try {
     page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
@@ -146,65 +105,70 @@ async function main() {
     const dom = await page.evaluate(() => [...document.querySelectorAll('.chart')].map((c) => Number(c.dataset.points)));
     check(dom.length === 8 && dom.every((n) => n > 200), 'the DOM says so too: ' + dom.join(' '));
 
-    // Kill the slave: the health panel shows it lost within 1 s.
+    // Kill the slave: the health panel shows it lost within 1 s. Both times are on
+    // CLOCK_MONOTONIC: the kill's, taken here right after kill() returned (so a preemption of
+    // this process before it cannot count against the bound), and the server's stamp on the
+    // frame whose health first said so; the page's lag (frames queue when the browser is
+    // starved) is not part of it (the dashboard benchmark reports it).
     const slaves = childrenMatching(run.pid, 'component slave');
     check(slaves.length === 1, `found the slave process (pid ${slaves[0]})`);
-    const killedAt = Date.now();
+    const before = t.monotonicS();
     process.kill(slaves[0], 'SIGKILL');
-    // When the page showed it: the page stamps each status change it draws with the wall
-    // clock, so the bound is the page's own, not how fast this process can ask it (which a
-    // loaded machine delays by seconds).
-    // A restart quicker than the health topic's liveliness lease (a restarted process now
-    // joins within 0.1-1 s) replaces the slave's health writer before the old one is lost:
-    // the panel then goes straight to the new incarnation's state, which must be as prompt
-    // and must be the restart the run reports.
-    // It may also come back in the state it had, with no transition to draw: then the run's
-    // report of the restart is what tells, and the row must show it running.
+    const killedAt = t.monotonicS();
+    // A restart quicker than the health topic's liveliness lease (a restarted process joins
+    // within 0.1-1 s) replaces the slave's health writer before the old one is lost: the panel
+    // then goes straight to the new incarnation's state, which must be as prompt and must be
+    // the restart the run reports. It may also come back in the state it had, with no
+    // transition to show: then the run's report of the restart is what tells, and the row
+    // must show it running.
     const died = `slave (pid ${slaves[0]}) died`;
     const seen = await until('the page to show the kill, or the run to report the restart', async () => {
-      const e = await page.evaluate((t) => {
-        const x = window.__tether.transitions.find((y) => y[1] === 'slave' && y[0] >= t && y[2] !== 'ok');
-        return x ? [x[0], x[2]] : false;
-      }, killedAt).catch(() => false);
+      const e = await page.evaluate((t0) => window.__tether.transitions.find(
+        (y) => y[2] === 'slave' && y[1] !== null && y[1] >= t0 && y[3] !== 'ok'), before).catch(() => false);
       if (e) return e;
-      return run.out.includes(died) && Date.now() - killedAt > 1500 ? [null, 'unchanged'] : false;
+      return run.out.includes(died) && t.monotonicS() - killedAt > 1.5 ? 'unchanged' : false;
     }, 20);
-    const [shownAt, shownAs] = seen;
     const row = await page.evaluate(() => document.querySelector('tr[data-component="slave"]').dataset.status);
-    if (shownAs === 'lost') {
-      const lostAfter = shownAt - killedAt;
-      check(lostAfter <= 1000, `slave shown as lost ${lostAfter} ms after kill -9 (<= 1000); the row said ${row} when asked`);
-    } else if (shownAs === 'unchanged') {
+    if (seen === 'unchanged') {
       check(run.out.includes(died) && (row === 'ok' || row === 'safe'),
         `slave restarted before it could be lost: the run reported it, the row says ${row}`);
     } else {
-      const after = shownAt - killedAt;
-      check(after <= 1000 && run.out.includes(died),
-        `slave shown ${shownAs} (its restart, before the old one's lease lapsed) ${after} ms after kill -9 (<= 1000)`);
+      const [seq, sentAt, , status, shown] = seen;
+      const after = sentAt - killedAt;
+      check(shown === status, `the page showed "${status}" in the first frame that carried it (frame ${seq}; the row said "${shown}")`);
+      if (status === 'lost') {
+        check(after <= 1.0, `slave lost ${(after * 1e3).toFixed(0)} ms after kill -9 on the server's clock (<= 1000)`);
+      } else {
+        check(after <= 1.0 && run.out.includes(died),
+          `slave shown ${status} (its restart, before the old one's lease lapsed) ${(after * 1e3).toFixed(0)} ms after kill -9 (<= 1000)`);
+      }
     }
     await snap(page, 'slave-lost.png');
 
-    // --restart brings it back, and the panel says so; unless the loop, disturbed by the kill
-    // on a loaded machine, diverged and the run ended (integration.Kill covers the restart).
-    const back = await until('the slave back, or the run ended', () => page.evaluate(() => {
+    // --restart brings it back, and the panel says so. The restarted slave resumes from its
+    // last state (integration.Kill), so the loop goes on: a run that ended here is a failure.
+    const back = await until('the slave back, or the run ended', async () => (await page.evaluate(() => {
       const r = document.querySelector('tr[data-component="slave"]');
       return r && (r.dataset.status === 'ok' || r.dataset.status === 'safe');
-    }).catch(() => false) || (run.exitCode !== null ? 'ended' : false), 30);
-    if (back === 'ended') {
-      console.log(`note: the run ended (exit ${run.exitCode}) before the slave came back: ` +
-        run.out.split('\n').filter((l) => l.includes('diverged')).join(' '));
-    } else {
-      check(true, `slave back (restarted) ${Date.now() - killedAt} ms after the kill`);
-    }
+    }).catch(() => false)) || (run.exitCode !== null ? 'ended' : false), 30);
+    check(back === true && run.out.includes(died),
+      back === 'ended' ? `the run ended (exit ${run.exitCode}) before the slave came back: ` +
+        run.out.split('\n').filter((l) => l.includes('diverged')).join(' ')
+        : `slave back (restarted, as the run reported) ${((t.monotonicS() - killedAt) * 1e3).toFixed(0)} ms after the kill`);
 
-    // The live rate over 2 s: as the server sent them (its clock, in each frame) and as the
-    // page received them (which a starved browser on a loaded machine can bunch up).
-    const f0 = await page.evaluate(() => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent]);
-    await pageUntil(page, (t0) => performance.now() - t0 >= 2000, f0[1], 20);
-    const f1 = await page.evaluate(() => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent]);
+    // The live stream over 3 s of the page's clock: every frame the server sent reaches the
+    // page, in order (a reconnect starts again at 0, a lost or unparsed frame leaves a gap),
+    // and the page receives them at >= 20 frames/s. The server sends one every 30 ms
+    // (33 /s), so 20 /s leaves room for frames bunched at either end of the window by a
+    // starved browser; a page that cannot keep up falls below it.
+    const f0 = await page.evaluate(() => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent, window.__tether.errors]);
+    await pageUntil(page, (t0) => performance.now() - t0 >= 3000, f0[1], 20);
+    const f1 = await page.evaluate(() => [window.__tether.frames, performance.now(), window.__tether.seq, window.__tether.sent, window.__tether.errors]);
     const fps = ((f1[0] - f0[0]) * 1000) / (f1[1] - f0[1]);
     const sent = (f1[2] - f0[2]) / (f1[3] - f0[3]);
-    check(sent >= 20, `live frames sent at ${sent.toFixed(1)} /s (>= 20); the page received ${fps.toFixed(1)} /s`);
+    check(f1[2] - f0[2] === f1[0] - f0[0] && f1[4] === f0[4],
+      `every frame sent reached the page: ${f1[0] - f0[0]} received, sequence ${f0[2]} to ${f1[2]}, no errors`);
+    check(fps >= 20, `the page received ${fps.toFixed(1)} frames/s (>= 20); the server sent ${sent.toFixed(1)} /s`);
     const render = await page.evaluate(() => [...window.__tether.renderMs].sort((a, b) => a - b));
     console.log(`render time per frame: median ${render[render.length >> 1].toFixed(1)} ms, ` +
       `max ${render[render.length - 1].toFixed(1)} ms over ${render.length} frames`);
@@ -221,20 +185,28 @@ async function main() {
     });
     check(dd[0] > 100 && dd[1] < 0.003,
       `measured vs imposed round trip: median |difference| ${(dd[1] * 1e3).toFixed(2)} ms over ${dd[0]} buckets`);
+    // The positions stay within 0.1 m of the wall at 0 (the devices start at -0.05 m): the
+    // restarted slave resumed where it was rather than somewhere its plant integrated to.
     const v = await page.evaluate(() => window.__tether.last);
-    check(Number.isFinite(v['master.x_m']) && Number.isFinite(v['slave.x_s']) &&
-      Number.isFinite(v['slave.x_t']), 'positions and the tool are live numbers');
+    check(['master.x_m', 'slave.x_s', 'slave.x_t'].every((k) => Number.isFinite(v[k]) && Math.abs(v[k]) < 0.1),
+      `positions and the tool are live and within 0.1 m: ${JSON.stringify(v)}`);
     await snap(page, 'live.png');
 
-    // Pause freezes the charts while frames keep coming; resume redraws.
+    // Pause freezes the charts while frames keep coming: it holds back three redraws the
+    // page would have drawn (however slow its redraws have become on a loaded machine), and
+    // neither the chart nor the count of redraws changes. Resume redraws with new data.
     await page.evaluate(() => document.getElementById('pause').click());
-    const p0 = await page.evaluate(() => [window.__tether.frames, window.__tether.renderMs.length, document.querySelector('#chart-delay canvas').toDataURL(), window.__tether.renders]);
-    await pageUntil(page, (n) => window.__tether.frames >= n + 10, p0[0], 20);
-    const p1 = await page.evaluate(() => [window.__tether.frames, window.__tether.renderMs.length, document.querySelector('#chart-delay canvas').toDataURL(), window.__tether.renders]);
-    check(p1[2] === p0[2], `paused: the chart did not change over ${p1[0] - p0[0]} frames`);
+    const chart = () => [window.__tether.frames, window.__tether.renders,
+      document.querySelector('#chart-delay canvas').toDataURL(), window.__tether.heldByPause];
+    const p0 = await page.evaluate(chart);
+    await pageUntil(page, (n) => window.__tether.heldByPause >= n + 3, p0[3], 30, 'three redraws held back');
+    const p1 = await page.evaluate(chart);
+    check(p1[2] === p0[2] && p1[1] === p0[1],
+      `paused: no redraw and the chart unchanged over ${p1[0] - p0[0]} frames and ${p1[3] - p0[3]} redraws held back`);
     await page.evaluate(() => document.getElementById('pause').click());
-    await pageUntil(page, (n) => window.__tether.renders > n, p1[3], 20);
-    check(true, 'resumed: the charts redraw');
+    await pageUntil(page, (n) => window.__tether.renders > n, p1[1], 20, 'a redraw after resume');
+    const p2 = await page.evaluate(chart);
+    check(p2[2] !== p1[2], `resumed: the chart redrew with the ${p2[0] - p1[0]} frames since`);
 
     // A longer window: a new grid, and the charts fill again.
     await page.evaluate(() => {
@@ -242,14 +214,24 @@ async function main() {
       sel.value = '60';
       sel.dispatchEvent(new Event('change'));
     });
-    await pageUntil(page, () => window.__tether.points.delay > 200, null, 20);
-    check(true, 'window of 1 min shows data');
+    await pageUntil(page, () => window.__tether.span >= 60 && window.__tether.points.delay > 200, null, 20);
+    const span = await page.evaluate(() => [window.__tether.span, window.__tether.points.delay]);
+    check(span[0] >= 60 && span[0] < 61 && span[1] > 200,
+      `window of 1 min: the page holds ${span[0].toFixed(2)} s, ${span[1]} points on the delay chart`);
     await snap(page, 'live-1min.png');
 
     // Stop the run (cleanly: it writes its folder) and replay it.
     run.kill('SIGTERM');
     await until('the run to stop', async () => (await Promise.race([run.exited, new Promise((r) => setTimeout(() => r(null), 100))])), 30);
     check(fs.existsSync(path.join(runDir, 'recording.csv')), 'the run wrote its folder');
+    // Nothing arrives any more: three frames later the page's minute of buckets, assembled from
+    // the stream, must be what the monitor serves for them by range.
+    const nowFrames = await page.evaluate(() => window.__tether.frames);
+    await pageUntil(page, (n) => window.__tether.frames >= n + 3, nowFrames, 20, 'three frames after the run');
+    const fid = await t.streamAgainstRange(page);
+    check(fid.k0 === fid.first && fid.filled.slave > 0 && fid.differ === 0,
+      `the live page equals /api/range on all ${fid.compared} bucket values of its window ` +
+      `(${fid.differ} differ${fid.examples.length ? ': ' + JSON.stringify(fid.examples) : ''})`);
     const rep = start(['monitor', '--replay', runDir, '--port', '0'], 'replay');
     await page.goto(await url(rep));
     await pageUntil(page, () => window.__tether && window.__tether.ready &&
@@ -278,18 +260,4 @@ async function main() {
   }
 }
 
-main().then(() => 0, (e) => {
-  console.log(e.stack || String(e));
-  for (const c of children) console.log(`--- ${c.label} output ---\n${c.out.slice(-3000)}`);
-  return 1;
-}).then(async (rc) => {
-  for (const c of children) {
-    if (c.exitCode === null && c.signalCode === null) c.kill('SIGTERM');
-  }
-  for (const c of children) {
-    const r = await Promise.race([c.exited, new Promise((res) => setTimeout(() => res(null), 15000))]);
-    if (r === null) c.kill('SIGKILL');
-  }
-  console.log(rc === 0 ? 'PASS' : 'FAIL');
-  process.exit(rc);
-});
+t.runMain(main);

@@ -106,6 +106,35 @@ TEST(MonitorStore, TenMinutesAt1kHzIntoAPixelWideFrameKeepsTheSpike) {
   EXPECT_NE(pair.find("0.75"), std::string::npos) << pair;
 }
 
+// What a live client must send again: the oldest row any stream received since its last
+// frame, however far behind the newest of the other streams (a stalled producer's backlog).
+TEST(MonitorStore, ProgressNamesTheOldestRowNotYetSentInAnyStream) {
+  RunMeta meta;
+  MonitorStore store(meta, 10.0);
+  const float row[15] = {};
+  double oldest = 0.0;
+  const MonitorStore::Progress none = store.progress({}, oldest);
+  EXPECT_TRUE(std::isinf(oldest));  // nothing pushed yet
+  for (long k = 0; k <= 2000; ++k) {
+    const double t = static_cast<double>(k) * 1e-3;
+    store.push(Stream::kMaster, t, row);
+    if (k <= 1500) store.push(Stream::kSlave, t, row);  // the slave stalls at 1.5 s
+  }
+  const MonitorStore::Progress first = store.progress(none, oldest);
+  EXPECT_DOUBLE_EQ(oldest, 0.0);
+  EXPECT_DOUBLE_EQ(first.latest, 2.0);
+  store.progress(first, oldest);
+  EXPECT_TRUE(std::isinf(oldest));  // all sent
+  // The slave's backlog arrives 0.5 s late, with the master's next row.
+  for (long k = 1501; k <= 2000; ++k)
+    store.push(Stream::kSlave, static_cast<double>(k) * 1e-3, row);
+  store.push(Stream::kMaster, 2.001, row);
+  const MonitorStore::Progress second = store.progress(first, oldest);
+  EXPECT_DOUBLE_EQ(oldest, 1.501);
+  EXPECT_EQ(second.pushed[static_cast<std::size_t>(Stream::kSlave)], 2001u);
+  EXPECT_DOUBLE_EQ(second.latest, 2.001);
+}
+
 TEST(MonitorStore, ComponentSilentWhileOthersSpeakIsLost) {
   RunMeta meta;
   meta.components = {"operator", "master", "slave"};

@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -32,6 +33,38 @@ bool number_param(const httplib::Request& req, const char* name, double& out) {
 void bad_request(httplib::Response& res, const std::string& why) {
   res.status = 400;
   res.set_content("{\"error\":\"" + why + "\"}", "application/json");
+}
+
+// One live client of /api/stream.
+struct StreamState {
+  MonitorStore::Progress sent;  // what this client has been sent of every stream
+  bool first = true;
+  std::chrono::steady_clock::time_point next = std::chrono::steady_clock::now();
+  std::uint64_t seq = 0;
+};
+
+// The next event of a stream: the whole window at first; then every bucket that received a
+// row since the last frame (a partial bucket again, and a stalled stream's backlog however
+// late it arrives), stamped with the frame's sequence and CLOCK_MONOTONIC time.
+std::string next_frame(const MonitorStore& store, StreamState& st, double b, double window) {
+  double oldest = 0.0;
+  const MonitorStore::Progress now = store.progress(st.sent, oldest);
+  const std::int64_t k_now = Decimator::bucket_of(now.latest, b);
+  const std::int64_t k_window = k_now - static_cast<std::int64_t>(std::ceil(window / b));
+  std::int64_t k0 = k_window;
+  if (!st.first) {
+    k0 = std::isfinite(oldest) ? std::max(k_window, Decimator::bucket_of(oldest, b)) : k_now;
+  }
+  k0 = std::min(k0, k_now);
+  const std::int64_t sent_ns = monotonic_now_ns();
+  std::string msg = "data: {\"seq\":" + std::to_string(st.seq++) +
+                    ",\"sent\":" + std::to_string(static_cast<double>(sent_ns) * 1e-9) +
+                    ",\"reset\":" + (st.first ? "true" : "false") + ",\"frame\":" +
+                    store.frame_json(b, k0, static_cast<std::size_t>(k_now - k0 + 1)) +
+                    ",\"health\":" + store.health_json(sent_ns) + "}\n\n";
+  st.first = false;
+  st.sent = now;
+  return msg;
 }
 
 }  // namespace
@@ -86,13 +119,7 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
     if (!(b > 0) || window < 1 || window > 3600 || window / b > kMaxBuckets) {
       return bad_request(res, "need b > 0, window in [1, 3600] s and at most 20000 buckets");
     }
-    struct State {
-      std::int64_t k_last = 0;
-      bool first = true;
-      std::chrono::steady_clock::time_point next = std::chrono::steady_clock::now();
-      std::uint64_t seq = 0;
-    };
-    auto st = std::make_shared<State>();
+    auto st = std::make_shared<StreamState>();
     res.set_header("Cache-Control", "no-cache");
     res.set_chunked_content_provider(
         "text/event-stream", [this, im, st, b, window](std::size_t, httplib::DataSink& sink) {
@@ -102,24 +129,7 @@ MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>
           // A frame that fell behind (a stalled client) does not try to catch up in a burst.
           const auto now_tp = std::chrono::steady_clock::now();
           if (st->next < now_tp) st->next = now_tp;
-          const double now = im->store.latest_time();
-          const std::int64_t k_now = Decimator::bucket_of(now, b);
-          std::int64_t k0;
-          if (st->first) {
-            k0 = k_now - static_cast<std::int64_t>(std::ceil(window / b));
-          } else {
-            // The newest buckets again: streams arrive a little apart, so the last ones may
-            // have been partial when they were sent.
-            k0 = std::min(st->k_last, Decimator::bucket_of(now - 0.1, b));
-          }
-          const std::string msg =
-              "data: {\"seq\":" + std::to_string(st->seq++) +
-              ",\"sent\":" + std::to_string(static_cast<double>(monotonic_now_ns()) * 1e-9) +
-              ",\"reset\":" + (st->first ? "true" : "false") + ",\"frame\":" +
-              im->store.frame_json(b, k0, static_cast<std::size_t>(k_now - k0 + 1)) +
-              ",\"health\":" + im->store.health_json(monotonic_now_ns()) + "}\n\n";
-          st->first = false;
-          st->k_last = k_now;
+          const std::string msg = next_frame(im->store, *st, b, window);
           if (!sink.write(msg.data(), msg.size())) return false;
           frames_.fetch_add(1, std::memory_order_relaxed);
           return !im->stopping.load();

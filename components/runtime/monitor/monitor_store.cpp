@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "runtime/monitor/decimator.h"
 
@@ -122,6 +123,21 @@ double MonitorStore::latest_time() const {
 std::uint64_t MonitorStore::pushed(Stream s) const {
   std::lock_guard<std::mutex> lock(mu_);
   return streams_[static_cast<std::size_t>(s)].pushed();
+}
+
+MonitorStore::Progress MonitorStore::progress(const Progress& since, double& oldest) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  Progress now;
+  oldest = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < kStreams; ++s) {
+    const StreamRing& ring = streams_[s];
+    now.pushed[s] = ring.pushed();
+    now.latest = std::max(now.latest, ring.last_time());
+    if (now.pushed[s] > since.pushed[s]) {
+      oldest = std::min(oldest, ring.time(std::max(since.pushed[s], ring.first())));
+    }
+  }
+  return now;
 }
 
 std::string MonitorStore::frame_json(double b, std::int64_t k0, std::size_t n) const {

@@ -77,6 +77,16 @@ class MonitorStore {
   double latest_time() const;
   std::uint64_t pushed(Stream s) const;
 
+  // How far every stream has come: what a live client has been sent up to.
+  struct Progress {
+    std::array<std::uint64_t, kStreams> pushed{};  // rows pushed into each stream so far
+    double latest = 0.0;                           // the newest time over all streams
+  };
+  // The progress now, in one lock, and in `oldest` the time of the oldest row any stream
+  // received after `since` (+inf when none). A stream that stalled and then delivers its
+  // backlog has rows older than the newest of the others: a client must send those again.
+  Progress progress(const Progress& since, double& oldest) const;
+
   // The dashboard's JSON: buckets k0 .. k0+n-1 of width b of every stream.
   std::string frame_json(double b, std::int64_t k0, std::size_t n) const;
   std::string health_json(std::int64_t now_ns) const;

@@ -45,12 +45,20 @@ const THETA_NAMES = ['K1/M1', 'D1/M1', '1/M1', 'fh*/M1', 'K2/M2', 'D2/M2', '1/M2
 // What tests and benchmarks read (the page's state, not a copy of the DOM).
 const hook = {
   frames: 0, fps: 0, points: {}, last: {}, health: [], bytes: 0, renderMs: [], errors: 0,
-  mode: '', paused: false, transitions: [],
+  mode: '', paused: false, transitions: [], lagS: [], heldByPause: 0, span: 0,
 };
 window.__tether = hook;
 hook.renderNow = () => render();
 // The bucket values of one series ("stream.column"), in slot order: pairwise comparable.
 hook.column = (key) => (ring && ring.cols.get(key) ? Array.from(ring.cols.get(key)) : []);
+// The ring's geometry (bucket width, newest bucket, buckets) and one bucket's two values.
+hook.ring = () => (ring ? { b: ring.b, kEnd: ring.kEnd, n: ring.n } : null);
+hook.bucket = (key, k) => {
+  const a = ring && ring.cols.get(key);
+  if (!a || k > ring.kEnd || k <= ring.kEnd - ring.n) return [NaN, NaN];
+  const s = 2 * slot(k);
+  return [a[s], a[s + 1]];
+};
 
 let meta = null;
 let windowS = 10;
@@ -96,6 +104,7 @@ function makeCharts() {
 }
 
 function newRing(b, n) {
+  hook.span = b * n;  // seconds of data the ring holds
   return { b, n, kEnd: null, cols: new Map() };
 }
 
@@ -192,30 +201,51 @@ function fmt(v, digits = 3) {
   return v === null || v === undefined || Number.isNaN(v) ? '–' : Number(v).toPrecision(digits);
 }
 
-const lastStatus = {};
+// The health table's rows, built once per set of components; cells change only when their
+// text does, so a frame that changes nothing touches nothing in the DOM.
+const healthRows = new Map();
 
-function renderHealth(rows) {
+function healthCells(r) {
+  return [r.name, r.status, r.state || '–',
+    r.liveliness + (r.liveliness_lost ? ` (${r.liveliness_lost} lost)` : ''),
+    String(r.deadline_misses), fmt(r.max_input_age_ms), fmt(r.last_heard_ms, 2)];
+}
+
+function healthRow(name) {
+  let row = healthRows.get(name);
+  if (!row) {
+    const tr = el('tr', { 'data-component': name });
+    const tds = [];
+    for (let i = 0; i < 7; i++) {
+      const td = el('td', i === 1 ? { class: 'status' } : {});
+      tr.appendChild(td);
+      tds.push(td);
+    }
+    document.querySelector('#health tbody').appendChild(tr);
+    row = { tr, tds, status: null };
+    healthRows.set(name, row);
+  }
+  return row;
+}
+
+// `seq` and `sent`: the frame's sequence and the server's CLOCK_MONOTONIC time [s] when it
+// composed the health (null for a replay's fetch). A status change is stamped with them, so a
+// test compares it with the time it acted on the same clock, whatever the page's lag.
+function renderHealth(rows, seq = null, sent = null) {
   hook.health = rows;
   for (const r of rows) {
-    if (lastStatus[r.name] !== r.status) {
-      // Wall-clock ms (Date.now()), so a test can compare with when it did something.
-      hook.transitions.push([Date.now(), r.name, r.status]);
+    const row = healthRow(r.name);
+    const cells = healthCells(r);
+    cells.forEach((text, i) => {
+      if (row.tds[i].textContent !== text) row.tds[i].textContent = text;
+    });
+    if (row.status !== r.status) {
+      row.tr.setAttribute('data-status', r.status);
+      row.status = r.status;
+      // What the row shows after this frame: the DOM, read back.
+      hook.transitions.push([seq, sent, r.name, r.status, row.tr.dataset.status]);
       if (hook.transitions.length > 200) hook.transitions.shift();
-      lastStatus[r.name] = r.status;
     }
-  }
-  const body = document.querySelector('#health tbody');
-  body.innerHTML = '';
-  for (const r of rows) {
-    const tr = el('tr', { 'data-component': r.name, 'data-status': r.status });
-    tr.appendChild(el('td', {}, r.name));
-    tr.appendChild(el('td', { class: 'status' }, r.status));
-    tr.appendChild(el('td', {}, r.state || '–'));
-    tr.appendChild(el('td', {}, r.liveliness + (r.liveliness_lost ? ` (${r.liveliness_lost} lost)` : '')));
-    tr.appendChild(el('td', {}, String(r.deadline_misses)));
-    tr.appendChild(el('td', {}, fmt(r.max_input_age_ms)));
-    tr.appendChild(el('td', {}, fmt(r.last_heard_ms, 2)));
-    body.appendChild(tr);
   }
 }
 
@@ -255,6 +285,12 @@ function drawLoop(now) {
     hook.paintMs = cost;
     renderStart = -1;
   }
+  hook.minInterval = minInterval;
+  if (dirty && paused && now - lastRender >= minInterval) {
+    // A redraw that would have happened now: what a test of pause waits for.
+    hook.heldByPause = (hook.heldByPause || 0) + 1;
+    lastRender = now;
+  }
   if (dirty && !paused && now - lastRender >= minInterval) {
     dirty = false;
     lastRender = now;
@@ -280,8 +316,12 @@ function onFrame(msg) {
     fpsCount = 0;
     fpsSince = now;
   }
+  // Arrival on the page's clock minus sending on the server's: an unknown offset plus the
+  // page's lag, which the dashboard benchmark reports above its minimum.
+  hook.lagS.push(now / 1000 - msg.sent);
+  if (hook.lagS.length > 600) hook.lagS.shift();
   applyFrame(msg.frame, msg.reset);
-  renderHealth(msg.health);
+  renderHealth(msg.health, msg.seq, msg.sent);
   hook.now = msg.frame.now;
   dirty = true;
   document.getElementById('status').textContent =
