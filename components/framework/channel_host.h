@@ -38,7 +38,8 @@ class ChannelHost {
   virtual std::size_t channel_count() const = 0;
   virtual DelayChannel& channel(std::size_t i) = 0;
   virtual const ChannelSettings& settings() const = 0;
-  virtual const FaultCounters& fault_counters() const = 0;
+  virtual const FaultCounters& fault_counters() const = 0;  // all channels
+  virtual const FaultCounters& fault_counters(std::size_t channel) const = 0;
 };
 
 }  // namespace tether::fw

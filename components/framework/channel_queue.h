@@ -30,7 +30,12 @@ class ChannelQueue {
   void enter(DelayChannel& ch, const T& s, const SampleHeader& h, double ingress) {
     Held held{s, h, ingress, 0.0, ch.next_seq()};
     double copy_egress = 0.0;
-    const int copies = ch.route(ingress, held.egress, copy_egress);
+    ++entered_;
+    // Producer ticks skipped since the last sample taken in: what never reached the relay.
+    if (h.tick > last_tick_ + 1 && entered_ > 1)
+      missed_ += static_cast<std::uint64_t>(h.tick - last_tick_ - 1);
+    if (h.tick > last_tick_) last_tick_ = h.tick;
+    const int copies = ch.route(ingress, h.tick, held.egress, copy_egress);
     if (copies >= 1) push(held);
     if (copies == 2) {
       held.egress = copy_egress;
@@ -71,6 +76,9 @@ class ChannelQueue {
   std::size_t capacity() const { return queue_.size(); }
   const ChannelStamp& last() const { return last_; }
   std::uint64_t forwarded() const { return forwarded_; }
+  std::uint64_t entered() const { return entered_; }  // samples routed in, before faults
+  // Producer ticks between the first and the newest sample taken in that never came.
+  std::uint64_t missed() const { return missed_; }
   std::uint64_t overflowed() const { return overflowed_; }
 
  private:
@@ -89,6 +97,9 @@ class ChannelQueue {
   std::size_t size_ = 0;
   ChannelStamp last_;
   std::uint64_t forwarded_ = 0;
+  std::uint64_t entered_ = 0;
+  std::uint64_t missed_ = 0;
+  long last_tick_ = -1;
   std::uint64_t overflowed_ = 0;
 };
 

@@ -20,12 +20,13 @@ class DelayChannel {
                std::size_t index, FaultInjector* faults)
       : name_(std::move(name)), profile_(std::move(profile)), index_(index), faults_(faults) {}
 
-  // A sample entering at `ingress`: 0 (lost), 1 or 2 (duplicated) copies, their egress times.
-  int route(double ingress, double& egress, double& copy_egress) {
+  // The sample of producer tick `tick` entering at `ingress`: 0 (lost), 1 or 2 (duplicated)
+  // copies, their egress times.
+  int route(double ingress, long tick, double& egress, double& copy_egress) {
     egress = model::KnownDelay::arrival(*profile_, ingress);
     if (!faults_ || faults_->empty()) return 1;
     copy_egress = egress;
-    return faults_->apply(index_, ingress, egress, copy_egress);
+    return faults_->apply(index_, ingress, tick, egress, copy_egress);
   }
   std::uint64_t next_seq() { return seq_++; }
   double imposed(double t) const { return profile_->value(t); }  // the profile at t

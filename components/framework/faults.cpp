@@ -122,55 +122,65 @@ void RelayFault::validate() const {
 
 FaultInjector::FaultInjector(std::vector<RelayFault> faults, std::uint64_t seed,
                              std::size_t channels)
-    : faults_(std::move(faults)), rng_(channels) {
-  // One stream per channel, as with the four fixed channels the relay first had.
-  for (std::size_t i = 0; i < rng_.size(); ++i) rng_[i] = seed * 4 + i + 1;
+    : faults_(std::move(faults)), seeds_(channels), per_channel_(channels) {
+  for (std::size_t i = 0; i < seeds_.size(); ++i) seeds_[i] = seed * 4 + i + 1;
 }
 
-double FaultInjector::uniform(std::size_t ch) {
-  return static_cast<double>(next(rng_[ch]) >> 11) * 0x1.0p-53;
+double FaultInjector::uniform(std::size_t ch, std::size_t fault, long tick) const {
+  // splitmix64's finaliser over the channel's seed, the fault and the tick: a hash whose
+  // outputs are as uniform as the generator's, one per (fault, sample).
+  std::uint64_t s = seeds_[ch] ^ (static_cast<std::uint64_t>(tick) * 0xd1b54a32d192ed03ULL) ^
+                    ((fault + 1) * 0x8cb92ba72f3d8dd7ULL);
+  return static_cast<double>(next(s) >> 11) * 0x1.0p-53;
 }
 
-int FaultInjector::apply(std::size_t ch, double ingress, double& egress, double& copy_egress) {
+void FaultInjector::count(std::size_t ch, std::uint64_t FaultCounters::*which) {
+  ++(counters_.*which);
+  ++(per_channel_[ch].*which);
+}
+
+int FaultInjector::apply(std::size_t ch, double ingress, long tick, double& egress,
+                         double& copy_egress) {
   int copies = 1;
   double copy_after = 0.0;
-  for (const RelayFault& f : faults_) {
+  for (std::size_t j = 0; j < faults_.size(); ++j) {
+    const RelayFault& f = faults_[j];
     if (!f.on(ch)) continue;
     if (f.kind == FaultKind::kBlackout) continue;  // by arrival time: below
     if (ingress < f.at_s || ingress >= f.end_s()) continue;
     switch (f.kind) {
       case FaultKind::kLoss:
-        if (uniform(ch) < f.probability) {
-          ++counters_.lost;
+        if (uniform(ch, j, tick) < f.probability) {
+          count(ch, &FaultCounters::lost);
           return 0;
         }
         break;
       case FaultKind::kBurstLoss:
         if (std::fmod(ingress - f.at_s, f.every_s) < f.burst_s) {
-          ++counters_.burst_lost;
+          count(ch, &FaultCounters::burst_lost);
           return 0;
         }
         break;
       case FaultKind::kDuplicate:
-        if (uniform(ch) < f.probability) {
+        if (uniform(ch, j, tick) < f.probability) {
           copies = 2;
           copy_after = f.after_s;
-          ++counters_.duplicated;
+          count(ch, &FaultCounters::duplicated);
         }
         break;
       case FaultKind::kReorder:
-        if (uniform(ch) < f.probability) {
+        if (uniform(ch, j, tick) < f.probability) {
           egress += f.by_s;
-          ++counters_.reordered;
+          count(ch, &FaultCounters::reordered);
         }
         break;
       case FaultKind::kSpike:
         egress = ingress + f.factor * (egress - ingress);
-        ++counters_.spiked;
+        count(ch, &FaultCounters::spiked);
         break;
       case FaultKind::kFastFall:
         egress += f.fast_fall_extra(ingress);
-        ++counters_.fast_fall;
+        count(ch, &FaultCounters::fast_fall);
         break;
       default:
         break;
@@ -178,7 +188,7 @@ int FaultInjector::apply(std::size_t ch, double ingress, double& egress, double&
   }
   for (const RelayFault& f : faults_) {
     if (f.kind == FaultKind::kBlackout && f.on(ch) && egress >= f.at_s && egress < f.end_s()) {
-      ++counters_.blacked_out;
+      count(ch, &FaultCounters::blacked_out);
       return 0;
     }
   }

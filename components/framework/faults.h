@@ -1,8 +1,10 @@
 // Network faults a relay injects on a schedule: loss (random or in bursts), duplicates,
 // reordering, delay spikes, a delay that falls faster than time, and blackouts. They act on
 // the relay's delay channels (framework/delay_channel.h), so the lockstep simulator and the
-// distributed relay run the very same faults. Decisions are drawn from a seeded generator per
-// channel: a lockstep run is bit-for-bit repeatable with faults too.
+// distributed relay run the very same faults. Each random decision is a hash of the seed, the
+// channel, the fault and the sample's producer tick: a lockstep run is bit-for-bit repeatable
+// with faults too, and a distributed relay makes the same decision on every sample it
+// receives, whatever it missed before (a sample the network lost changes nothing else).
 #pragma once
 
 #include <array>
@@ -74,18 +76,23 @@ class FaultInjector {
  public:
   FaultInjector(std::vector<RelayFault> faults, std::uint64_t seed, std::size_t channels);
 
-  // For a sample entering channel ch at ingress with nominal egress: returns how many copies
-  // to hold (0: lost, 1, or 2: duplicated) and adjusts egress (and the copy's egress).
-  int apply(std::size_t ch, double ingress, double& egress, double& copy_egress);
+  // For the sample of producer tick `tick` entering channel ch at ingress with nominal egress:
+  // returns how many copies to hold (0: lost, 1, or 2: duplicated) and adjusts egress (and the
+  // copy's egress).
+  int apply(std::size_t ch, double ingress, long tick, double& egress, double& copy_egress);
   const FaultCounters& counters() const { return counters_; }
+  const FaultCounters& counters(std::size_t ch) const { return per_channel_[ch]; }
   bool empty() const { return faults_.empty(); }
 
  private:
-  double uniform(std::size_t ch);
+  // The draw of fault `fault` on channel ch for the sample of `tick`, in [0, 1).
+  double uniform(std::size_t ch, std::size_t fault, long tick) const;
+  void count(std::size_t ch, std::uint64_t FaultCounters::*which);
 
   std::vector<RelayFault> faults_;
-  std::vector<std::uint64_t> rng_;
+  std::vector<std::uint64_t> seeds_;  // per channel
   FaultCounters counters_;
+  std::vector<FaultCounters> per_channel_;
 };
 
 }  // namespace tether::fw

@@ -48,6 +48,9 @@ class RelayComponent final : public fw::Component, public fw::ChannelHost {
   fw::DelayChannel& channel(std::size_t i) override { return channels_[i]; }
   const fw::ChannelSettings& settings() const override { return params_; }
   const fw::FaultCounters& fault_counters() const override { return faults_.counters(); }
+  const fw::FaultCounters& fault_counters(std::size_t ch) const override {
+    return faults_.counters(ch);
+  }
 
  private:
   RelayParams params_;

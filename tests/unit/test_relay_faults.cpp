@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "common/device_integrator.h"
@@ -213,6 +214,38 @@ TEST(RelayFaults, SameSeedSameDecisionsOtherSeedOthers) {
   bool differ = a.size() != c.size();
   for (std::size_t i = 0; !differ && i < a.size(); ++i) differ = a[i].seq != c[i].seq;
   EXPECT_TRUE(differ);
+}
+
+// A distributed relay can miss a sample (the network lost it, or the relay was descheduled past
+// the next one): every decision on the samples it did receive must stay what it is in lockstep.
+TEST(RelayFaults, ADecisionDependsOnItsSampleAloneNotOnThoseMissedBefore) {
+  RelayFault loss = fault(FaultKind::kLoss, 0.5, 2.0);
+  loss.probability = 0.4;
+  RelayFault dup = fault(FaultKind::kDuplicate, 1.0, 1.5);
+  dup.probability = 0.5;
+  const auto delivered = [&](long skip_every) {
+    Relay relay({loss, dup}, 3);
+    std::vector<std::pair<std::uint64_t, double>> out;
+    for (long k = 0; k <= 3000; ++k) {
+      const double t = static_cast<double>(k) * kTs;
+      relay.to_slave.release(t, [&](const fw::ChannelQueue<CommandSample>::Held& h) {
+        out.emplace_back(h.sample.seq, h.egress);
+      });
+      if (skip_every > 0 && k % skip_every == 0) continue;  // never reached the relay
+      CommandSample c;
+      c.seq = static_cast<std::uint64_t>(k);
+      relay.to_slave.enter(relay.channels[0], c, {k, false, t}, t);
+    }
+    return out;
+  };
+  const auto all = delivered(0);
+  const auto some = delivered(7);
+  std::vector<std::pair<std::uint64_t, double>> expected;
+  for (const auto& o : all) {
+    if (o.first % 7 != 0) expected.push_back(o);
+  }
+  EXPECT_EQ(some, expected);  // the same samples lost, the same ones twice, at the same times
+  EXPECT_LT(some.size(), all.size());
 }
 
 TEST(RelayFaults, ValidationNamesTheKey) {

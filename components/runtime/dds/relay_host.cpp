@@ -97,6 +97,16 @@ void RelayHost::tick(long k, double now) {
   }
 }
 
+namespace {
+
+nlohmann::ordered_json counters_json(const fw::FaultCounters& f) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const fw::FaultKind k : fw::kAllFaultKinds) j[fw::fault_counter_name(k)] = f.of(k);
+  return j;
+}
+
+}  // namespace
+
 void RelayHost::finish(const std::string& csv, nlohmann::ordered_json& stats) {
   std::uint64_t overflowed = 0, future = 0;
   for (const Channel& c : channels_) {
@@ -109,22 +119,18 @@ void RelayHost::finish(const std::string& csv, nlohmann::ordered_json& stats) {
                                            {"t", "s", "its time on the relay's clock"}};
   for (const auto& sig : node().setup->signals()) meta.push_back({sig.name, sig.unit, sig.doc});
   runtime::write_columns_meta(csv, meta);
-  const fw::FaultCounters& f = host_.fault_counters();
   stats["late"] = late_;
   stats["future_stamps"] = future;
   stats["overflowed"] = overflowed;
-  stats["faults"] = {{"lost", f.lost},
-                     {"burst_lost", f.burst_lost},
-                     {"duplicated", f.duplicated},
-                     {"reordered", f.reordered},
-                     {"spiked", f.spiked},
-                     {"fast_fall", f.fast_fall},
-                     {"blacked_out", f.blacked_out}};
+  stats["faults"] = counters_json(host_.fault_counters());
   nlohmann::ordered_json& ch = stats["channels"];
   ch = nlohmann::ordered_json::object();
   for (const Channel& c : channels_) {
-    ch[host_.channel(c.index).name()] = {{"forwarded", c.wire->forwarded()},
-                                         {"overflowed", c.wire->overflowed()}};
+    ch[host_.channel(c.index).name()] = {{"entered", c.wire->entered()},
+                                         {"missed", c.wire->missed()},
+                                         {"forwarded", c.wire->forwarded()},
+                                         {"overflowed", c.wire->overflowed()},
+                                         {"faults", counters_json(host_.fault_counters(c.index))}};
   }
 }
 

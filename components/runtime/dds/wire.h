@@ -68,6 +68,8 @@ class WireChannel {
   virtual int out_matched() const = 0;
   virtual std::uint64_t overflowed() const = 0;
   virtual std::uint64_t forwarded() const = 0;
+  virtual std::uint64_t entered() const = 0;  // samples taken in, before the faults
+  virtual std::uint64_t missed() const = 0;   // producer ticks skipped between them
 };
 
 struct WireType {

@@ -99,6 +99,8 @@ class TypedChannel final : public WireChannel {
   int out_matched() const override { return writer_.matched(); }
   std::uint64_t overflowed() const override { return queue_.overflowed(); }
   std::uint64_t forwarded() const override { return queue_.forwarded(); }
+  std::uint64_t entered() const override { return queue_.entered(); }
+  std::uint64_t missed() const override { return queue_.missed(); }
 
  private:
   Reader<Idl, PubSub> reader_;
