@@ -4,6 +4,8 @@
 // scenario became easy.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -85,6 +87,55 @@ TEST(RobustProfile, PaperProfileIgnoresTheRobustDefaults) {
   EXPECT_EQ(a.metrics.xm_minus_xs.rms(), b.metrics.xm_minus_xs.rms());
   EXPECT_EQ(a.metrics.xm_minus_xt.max(), b.metrics.xm_minus_xt.max());
 }
+
+// The sweep of docs/results/robust-comparison.md (tools/compare.py --sweep): contact at the
+// longest delay with the delay's phase stepped over 0 ... pi in 8 steps (delay at contact
+// 0 ... 0.2 s), then constant round trips of 0 ... 500 ms. Its claim is that every run stays
+// bounded: none diverges, each runs to its end. Table I diverges or chatters on the hard ones
+// (ContactAtTheLongestDelayChattersWithTableOneGains, RobustOnTrace).
+struct SweepPoint {
+  const char* name;
+  std::string set;
+};
+
+std::vector<SweepPoint> sweep_points() {
+  std::vector<SweepPoint> v;
+  static const char* phases[] = {"Phase0of7", "Phase1of7", "Phase2of7", "Phase3of7",
+                                 "Phase4of7", "Phase5of7", "Phase6of7", "Phase7of7"};
+  for (int i = 0; i < 8; ++i) {
+    char set[96];
+    std::snprintf(set, sizeof set, "relay.round_trip.cosine.phase=%.15f", M_PI * i / 7);
+    v.push_back({phases[i], set});
+  }
+  static const char* constants[] = {"Constant0ms",   "Constant50ms",  "Constant100ms",
+                                    "Constant150ms", "Constant200ms", "Constant250ms",
+                                    "Constant300ms", "Constant350ms", "Constant400ms",
+                                    "Constant450ms", "Constant500ms"};
+  for (int ms = 0; ms <= 500; ms += 50) {
+    char set[96];
+    std::snprintf(set, sizeof set, "relay={round_trip: {constant: %g}, split: 0.5}", ms / 1000.0);
+    v.push_back({constants[ms / 50], set});
+  }
+  return v;
+}
+
+class RobustSweep : public ::testing::TestWithParam<SweepPoint> {};
+
+TEST_P(RobustSweep, StaysBoundedToTheEnd) {
+  const runtime::SimResult r = simulate("deployment/contact-at-max-delay.yaml", {GetParam().set});
+  ASSERT_FALSE(r.diverged) << GetParam().set << ": " << r.divergence_reason;
+  const runtime::Deployment d =
+      runtime::load_deployment(test::source_path("deployment/contact-at-max-delay.yaml"), {});
+  EXPECT_NEAR(r.simulated_s, d.duration_s, 1e-9);
+  // It reached the wall: the run is the contact the sweep is about.
+  EXPECT_GT(r.metrics.first_contact_s, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(DelayPhaseAndConstantDelays, RobustSweep,
+                         ::testing::ValuesIn(sweep_points()),
+                         [](const ::testing::TestParamInfo<SweepPoint>& p) {
+                           return std::string(p.param.name);
+                         });
 
 }  // namespace
 }  // namespace tether

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "framework/faults.h"
+#include "runtime/soak/fault_attribution.h"
 #include "runtime/soak/soak_csv.h"
 #include "runtime/soak/soak_result.h"
 
@@ -144,6 +145,64 @@ Check check(const std::string& name, double measured, double limit, const std::s
   return {name, measured <= limit, measured, limit, unit, detail};
 }
 
+// What each fault of the spec did: applied (the launcher's stamp, or the relay's counters),
+// its safe episodes, and whether it recovered within its bound. Marks in `in_fault` the ticks
+// from its firing to its recovery (and 0.1 s more), which the constraints leave out.
+std::vector<FaultOutcome> fault_outcomes(const SoakSpec& spec, const FiredFaults& fired,
+                                         const std::vector<SafeEpisode>& episodes,
+                                         const RelayCounters& counters, std::size_t ran,
+                                         std::vector<char>& in_fault) {
+  const double period = spec.period_s;
+  const std::size_t n = in_fault.size();
+  std::vector<FaultOutcome> out;
+  for (std::size_t i = 0; i < spec.faults.size(); ++i) {
+    FaultOutcome o;
+    o.fault = spec.faults[i];
+    const SoakFault& f = o.fault;
+    if (f.site != FaultSite::kRelay) {
+      const auto it = fired.find(i);
+      o.applied = it != fired.end() && it->second.applied;
+    } else {
+      // Applied only if the relay's own counters show it acted on samples.
+      o.evidence = relay_evidence(counters, f, period, n);
+      o.applied = o.evidence > 0.0;
+    }
+    const Attribution at = attribute(spec.faults, i, fired, episodes, period);
+    o.fired_at_s = at.fired_at_s;
+    o.engaged = at.engaged;
+    o.engaged_at_s = at.engaged_at_s;
+    o.recovered_at_s = at.recovered_at_s;
+    o.recovery_s = at.recovery_s;
+    const bool ongoing = at.ongoing;
+    const double end = std::max(f.end_s(), o.fired_at_s + f.duration_s);
+    const bool reached = o.fired_at_s < static_cast<double>(ran) * period;
+    o.pass = reached && o.applied && !ongoing && o.recovery_s <= f.recover_within_s &&
+             (o.engaged || !f.expect_safe);
+    if (!reached) {
+      o.applied = false;
+      o.recovery_s = 0.0;
+      o.note = "not reached: the run stopped at " +
+               std::to_string(static_cast<double>(ran) * period) + " s";
+    } else if (!o.applied && f.site == FaultSite::kRelay)
+      o.note = counters.present ? "not applied: the relay's counters show no sample touched"
+                                : "not shown: the relay's table has no fault counters";
+    else if (!o.applied)
+      o.note = "not applied: the component was not running";
+    else if (f.expect_safe && !o.engaged)
+      o.note = "safe mode expected, not engaged";
+    else if (ongoing || o.recovery_s > f.recover_within_s)
+      o.note = "did not recover within the bound";
+    else if (!o.engaged)
+      o.note = "no input grew older than dds.max_input_age_s: no safe mode needed";
+    const auto from = static_cast<std::size_t>(std::max(0.0, o.fired_at_s / period));
+    const auto to =
+        std::min(n, static_cast<std::size_t>((std::max(end, o.recovered_at_s) + 0.1) / period));
+    for (std::size_t k = from; k < to; ++k) in_fault[k] = 1;
+    out.push_back(o);
+  }
+  return out;
+}
+
 }  // namespace
 
 SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
@@ -200,92 +259,17 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
 
   // Events: when each launcher fault fired, and whether it was applied.
   const Columns ev = read_columns(dir + "/soak-events.csv", {"t_s", "index"}, {"what"});
-  std::map<std::size_t, std::pair<double, bool>> fired;
+  FiredFaults fired;
   for (std::size_t i = 0; i < ev.rows; ++i) {
     fired[static_cast<std::size_t>(ev["index"][i])] = {
         ev["t_s"][i], ev.str("what")[i].rfind("NOT APPLIED", 0) != 0};
-  }
-  // Safe episodes as [from, to) in ticks.
-  std::vector<std::pair<std::size_t, std::size_t>> episodes;
-  for (std::size_t k = 0; k < n;) {
-    if (!unsafe[k]) {
-      ++k;
-      continue;
-    }
-    std::size_t e = k;
-    while (e < n && unsafe[e]) ++e;
-    episodes.emplace_back(k, e);
-    k = e;
   }
   // Ticks at the start before every stream is fresh (the first round trip) are not a fault.
   std::vector<char> in_fault(n, 0);
   std::size_t settle = 0;
   while (settle < n && (unsafe[settle] || !(ctl.cols[5][settle] > 0.5))) ++settle;
   for (std::size_t k = 0; k < settle; ++k) in_fault[k] = 1;
-  for (std::size_t i = 0; i < spec.faults.size(); ++i) {
-    FaultOutcome o;
-    o.fault = spec.faults[i];
-    const SoakFault& f = o.fault;
-    o.fired_at_s = f.at_s;
-    if (f.site != FaultSite::kRelay) {
-      const auto it = fired.find(i);
-      o.applied = it != fired.end() && it->second.second;
-      if (it != fired.end()) o.fired_at_s = it->second.first;
-    } else {
-      // Applied only if the relay's own counters show it acted on samples.
-      o.evidence = relay_evidence(counters, f, period, n);
-      o.applied = o.evidence > 0.0;
-    }
-    const double end = std::max(f.end_s(), o.fired_at_s + f.duration_s);
-    const double limit = end + f.recover_within_s;
-    // An episode belongs to the latest fault that fired before it began. The launcher stamps
-    // a fault with the time it saw after firing it, so a component it killed can have left
-    // its last row a tick or two before that stamp: the next fault owns from there on.
-    const double stamp_slack = 2.0 * period;
-    double next_fault = 1e300;
-    for (std::size_t j = i + 1; j < spec.faults.size(); ++j) {
-      const auto it = fired.find(j);
-      const double tj = spec.faults[j].site != FaultSite::kRelay && it != fired.end()
-                            ? it->second.first
-                            : spec.faults[j].at_s;
-      next_fault = std::min(next_fault, tj - stamp_slack);
-    }
-    o.recovered_at_s = end;
-    bool ongoing = false;
-    for (const auto& [a, b] : episodes) {
-      const double ta = static_cast<double>(a) * period, tb = static_cast<double>(b) * period;
-      if (tb < o.fired_at_s || ta > limit || ta >= next_fault) continue;
-      if (!o.engaged) o.engaged_at_s = std::max(ta, o.fired_at_s);
-      o.engaged = true;
-      o.recovered_at_s = std::max(o.recovered_at_s, tb);
-      if (tb > limit || b >= n) ongoing = tb > limit;
-    }
-    o.recovery_s = std::max(0.0, o.recovered_at_s - end);
-    const bool reached = o.fired_at_s < static_cast<double>(ran) * period;
-    o.pass = reached && o.applied && !ongoing && o.recovery_s <= f.recover_within_s &&
-             (o.engaged || !f.expect_safe);
-    if (!reached) {
-      o.applied = false;
-      o.recovery_s = 0.0;
-      o.note = "not reached: the run stopped at " +
-               std::to_string(static_cast<double>(ran) * period) + " s";
-    } else if (!o.applied && f.site == FaultSite::kRelay)
-      o.note = counters.present ? "not applied: the relay's counters show no sample touched"
-                                : "not shown: the relay's table has no fault counters";
-    else if (!o.applied)
-      o.note = "not applied: the component was not running";
-    else if (f.expect_safe && !o.engaged)
-      o.note = "safe mode expected, not engaged";
-    else if (ongoing || o.recovery_s > f.recover_within_s)
-      o.note = "did not recover within the bound";
-    else if (!o.engaged)
-      o.note = "no input grew older than dds.max_input_age_s: no safe mode needed";
-    const auto from = static_cast<std::size_t>(std::max(0.0, o.fired_at_s / period));
-    const auto to =
-        std::min(n, static_cast<std::size_t>((std::max(end, o.recovered_at_s) + 0.1) / period));
-    for (std::size_t k = from; k < to; ++k) in_fault[k] = 1;
-    r.faults.push_back(o);
-  }
+  r.faults = fault_outcomes(spec, fired, safe_episodes(unsafe, period), counters, ran, in_fault);
 
   // Distributions: outside faults (and their recovery) for the constraints, all ticks for the
   // histograms.
