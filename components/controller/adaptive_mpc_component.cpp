@@ -7,7 +7,10 @@
 // measurements, keeping what it learnt. While safe, its commands carry no force.
 #include "controller/adaptive_mpc_params.h"
 #include "controller/controller.h"
+#include "controller/recorded_inputs.h"
 #include "framework/registry.h"
+
+#include <limits>
 
 namespace tether {
 namespace {
@@ -28,9 +31,11 @@ class AdaptiveMpcComponent : public fw::Component {
         slave_alive_(s.input<DeviceSample>("slave_alive", fw::InputPolicy::watch(),
                                            "the slave's own state: is it alive (optional)")
                          .optional()),
-        command_(s.output<CommandSample>("command", "f_cs and f_cm, stamped and numbered")) {
+        command_(s.output<CommandSample>("command", "f_cs and f_cm, stamped and numbered")),
+        record_inputs_(p.record_inputs) {
     s.phase(0.5);
     declare_signals(s);
+    if (record_inputs_) inputs_.declare(s);
   }
 
   void step(const fw::Tick& tick) override {
@@ -38,8 +43,10 @@ class AdaptiveMpcComponent : public fw::Component {
       frozen_ = true;
       frozen_since_ = tick.t - tick.safe_for_s;
     }
+    double suspended_since = std::numeric_limits<double>::quiet_NaN();
     if (!tick.safe && was_safe_ && frozen_) {
       controller_.suspend(frozen_since_);
+      suspended_since = frozen_since_;
       frozen_ = false;
     }
     was_safe_ = tick.safe;
@@ -52,8 +59,10 @@ class AdaptiveMpcComponent : public fw::Component {
       // the controller's safe mode: identification pauses until its echo says otherwise.
       const bool holding = (master_.has_data() && master_.newest_header().safe) ||
                            (slave_.has_data() && slave_.newest_header().safe);
-      const ControllerOutput out =
-          controller_.step(tick.k, {master_.newest(), slave_.newest(), tick.safe || holding});
+      const ControllerInputs in{master_.newest(), slave_.newest(), tick.safe || holding};
+      if (record_inputs_)
+        inputs_.capture(in.master, in.slave, in.commands_refused, false, suspended_since);
+      const ControllerOutput out = controller_.step(tick.k, in);
       cmd = out.command;
       tm = out.telemetry;
       last_ = tm;
@@ -61,6 +70,7 @@ class AdaptiveMpcComponent : public fw::Component {
       tm = last_;
       tm.active = false;
       tm.identifying = false;
+      if (record_inputs_) inputs_.capture(nullptr, nullptr, true, true, suspended_since);
     }
     if (tick.safe) cmd.f_cm = cmd.f_cs = 0.0;  // devices in safe mode ignore them anyway
     command_.write(cmd);
@@ -84,12 +94,12 @@ class AdaptiveMpcComponent : public fw::Component {
   void declare_signals(fw::Setup& s) {
     using fw::SignalFormat;
     using fw::SignalLimit;
+    // What a replay compares is written exactly when the inputs are recorded.
+    const SignalFormat out = record_inputs_ ? SignalFormat::kExact : SignalFormat::kReal;
     s.signal("active", "", "1 once both devices echo a command and the core runs", &active_,
              SignalFormat::kFlag);
-    s.signal("f_cs", "N", "command to the slave", &f_cs_, SignalFormat::kReal,
-             SignalLimit::kCommand);
-    s.signal("f_cm", "N", "command to the master", &f_cm_, SignalFormat::kReal,
-             SignalLimit::kCommand);
+    s.signal("f_cs", "N", "command to the slave", &f_cs_, out, SignalLimit::kCommand);
+    s.signal("f_cm", "N", "command to the master", &f_cm_, out, SignalLimit::kCommand);
     s.signal("d", "s", "measured round trip t - m", &tm_.d);
     s.signal("m", "s", "m_k used by the controller", &tm_.m);
     s.signal("q", "s", "q(t_k): the end of the prediction horizon", &tm_.q);
@@ -104,7 +114,7 @@ class AdaptiveMpcComponent : public fw::Component {
                                               "1/s^2", "1/s", "1/kg"};
     for (int i = 0; i < 7; ++i) {
       s.signal("theta" + std::to_string(i + 1), kThetaUnit[i],
-               std::string("estimate of ") + kTheta[i], &theta_[i]);
+               std::string("estimate of ") + kTheta[i], &theta_[i], out);
     }
     s.signal("y1", "", "output y1 (27)", &y_[0]);
     s.signal("y2", "", "output y2 (28)", &y_[1]);
@@ -136,6 +146,8 @@ class AdaptiveMpcComponent : public fw::Component {
   fw::In<DeviceSample>& master_alive_;
   fw::In<DeviceSample>& slave_alive_;
   fw::Out<CommandSample>& command_;
+  const bool record_inputs_;
+  RecordedInputs inputs_;
   bool frozen_ = false;
   double frozen_since_ = 0.0;  // when the safe episode that froze the core began
   bool was_safe_ = false;

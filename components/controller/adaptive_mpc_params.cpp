@@ -69,6 +69,8 @@ void AdaptiveMpcParams::visit(fw::Visit& v) {
   v.field("max_round_trip_s", max_round_trip_s, "s",
           "the longest round trip commands are kept in flight for (default: the relay's + 50 ms)")
       .positive();
+  v.field("record_inputs", record_inputs,
+          "record each step's inputs, and its command and estimates, exactly (for a replay)");
 }
 
 void AdaptiveMpcParams::visit_gains(fw::Visit& v, bool paper) {

@@ -31,6 +31,9 @@ struct AdaptiveMpcParams {
   model::Impedance slave_model{1.0, 1.0, 0.0};
   std::vector<double> initial_command{0.0, 0.0};
   double max_round_trip_s = 0.5;
+  // Record what each step took in (both device samples, the refusal, freezing) and its
+  // command and θ̂ exactly, so a test can replay a real-time run through Controller::step.
+  bool record_inputs = false;
 
   void visit(fw::Visit& v);
   void validate() const;  // throws ParamError

@@ -10,6 +10,9 @@ namespace tether::fw {
 enum class SignalFormat {
   kReal,  // written with 10 significant digits
   kFlag,  // 0 or 1, written as an integer
+  // The shortest text that reads back as the same double: for values a test replays bit for
+  // bit (a controller's recorded inputs, and then its outputs). Up to 24 characters.
+  kExact,
 };
 
 // Divergence: a signal with a limit class is checked against the deployment's bounds every

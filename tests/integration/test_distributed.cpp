@@ -1,6 +1,7 @@
 // `tether run`: six processes and participants on loopback, each test on its own domain.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -118,18 +119,24 @@ class PaperRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new fs::path(temp_dir("paper"));
+    // The controller records its inputs exactly, for the replay below.
     test::Tether run({"run", paper_yaml(), "--quiet", "--out", (*dir_ / "run").string(), "--set",
-                      "dds.domain=" + std::to_string(kDomainPaper)});
+                      "dds.domain=" + std::to_string(kDomainPaper), "--set",
+                      "controller.record_inputs=true"});
     exit_code_ = run.wait_exit(120);
     output_ = new std::string(run.output());
     summary_ = new std::string(test::read_text((*dir_ / "run/summary.json").string()));
     episodes_ = 0;
     diag_ = new std::string("safe episodes:");
+    std::string missed = "; missed periods:";
     for (const char* c : {"operator", "master", "slave", "environment", "controller", "relay"}) {
       const double e = json_number(*summary_, "safe_episodes", c);
       if (std::isfinite(e)) episodes_ += static_cast<int>(e);
       *diag_ += std::string(" ") + c + " " + std::to_string(static_cast<int>(e));
+      missed += std::string(" ") + c + " " +
+                std::to_string(static_cast<long>(json_number(*summary_, "loop_missed_periods", c)));
     }
+    *diag_ += missed;
     *diag_ += "; worst late periods " +
               std::to_string(json_number(*summary_, "late_periods_max_fraction"));
   }
@@ -155,6 +162,74 @@ std::string* PaperRun::summary_ = nullptr;
 int PaperRun::episodes_ = 0;
 std::string* PaperRun::diag_ = nullptr;
 
+// What every timing check below assumes: each loop ran under SCHED_FIFO. Without it (no
+// CAP_SYS_NICE, an RT throttle of 0) the run is another experiment, and says so as such.
+TEST_F(PaperRun, EveryLoopRanUnderSchedFifo) {
+  ASSERT_EQ(exit_code_, 0) << *output_;
+  for (const char* c : {"operator", "master", "slave", "environment", "controller", "relay"}) {
+    EXPECT_EQ(json_number(*summary_, "sched_fifo", c), 1.0)
+        << "environment: " << c << " ran without SCHED_FIFO (dds.realtime_priority refused); "
+        << *diag_;
+  }
+}
+
+// "The same controller" whatever the machine's timing did to the run: the controller's table
+// holds what each step took in and gave out, exactly. Replayed through Controller::step in this
+// process, it must give the same commands and θ̂ at every tick it stepped.
+TEST_F(PaperRun, TheControllerReplaysItsRecordedInputsToTheSameCommandsAndEstimates) {
+  ASSERT_EQ(exit_code_, 0) << *output_;
+  std::vector<std::string> names = {"k",    "safe", "in_refused", "in_frozen", "in_suspend_since",
+                                    "f_cs", "f_cm"};
+  for (int j = 1; j <= 7; ++j) names.push_back("theta" + std::to_string(j));
+  const char* const fields[] = {"has",         "stamp",           "x",
+                                "v",           "force",           "has_command",
+                                "command_seq", "command_sent_at", "command_applied_at"};
+  for (const char* dev : {"master", "slave"}) {
+    for (const char* f : fields) names.push_back(std::string("in_") + dev + "_" + f);
+  }
+  const auto c = test::csv_columns((*dir_ / "run/controller.csv").string(), names);
+  for (std::size_t n = 0; n < names.size(); ++n) {
+    ASSERT_EQ(c[n].size(), c[0].size()) << names[n] << " is not a whole column of controller.csv";
+  }
+  ASSERT_GT(c[0].size(), 40000u);
+  const auto device = [&](std::size_t first, std::size_t i) {
+    DeviceSample d;
+    d.stamp = c[first + 1][i];
+    d.x = c[first + 2][i];
+    d.v = c[first + 3][i];
+    d.force = c[first + 4][i];
+    d.has_command = c[first + 5][i] > 0.5;
+    d.command_seq = static_cast<std::uint64_t>(c[first + 6][i]);
+    d.command_sent_at = c[first + 7][i];
+    d.command_applied_at = c[first + 8][i];
+    return d;
+  };
+  const std::size_t kMaster = 14, kSlave = 23;  // where each device's fields start in names
+  Controller ctl(
+      test::controller_params(test::paper_deployment({"controller.record_inputs=true"})));
+  long stepped = 0;
+  double worst_u = 0.0, worst_theta = 0.0;
+  for (std::size_t i = 0; i < c[0].size(); ++i) {
+    if (!std::isnan(c[4][i])) ctl.suspend(c[4][i]);
+    if (c[3][i] > 0.5) continue;  // frozen: the component did not step
+    const DeviceSample m = device(kMaster, i), s = device(kSlave, i);
+    const ControllerInputs in{c[kMaster][i] > 0.5 ? &m : nullptr, c[kSlave][i] > 0.5 ? &s : nullptr,
+                              c[2][i] > 0.5};
+    const ControllerOutput out = ctl.step(std::lround(c[0][i]), in);
+    ++stepped;
+    if (c[1][i] < 0.5) {  // in safe mode the component sends no force
+      worst_u = std::max(
+          {worst_u, std::abs(out.command.f_cs - c[5][i]), std::abs(out.command.f_cm - c[6][i])});
+    }
+    for (int j = 0; j < 7; ++j) {
+      worst_theta = std::max(worst_theta, std::abs(out.telemetry.theta(j) - c[7 + j][i]));
+    }
+  }
+  EXPECT_GT(stepped, 39000) << *diag_;
+  EXPECT_LE(worst_u, 1e-12) << "worst |f_c(replay) - f_c(run)| [N]; " << *diag_;
+  EXPECT_LE(worst_theta, 1e-12) << "worst |theta(replay) - theta(run)|; " << *diag_;
+}
+
 TEST_F(PaperRun, StaysBoundedAndTracks) {
   ASSERT_EQ(exit_code_, 0) << *output_;
   TETHER_SKIP_IF_OVERLOADED(*summary_);
@@ -168,8 +243,20 @@ TEST_F(PaperRun, StaysBoundedAndTracks) {
     EXPECT_LE(json_number(*summary_, "rms_xm_minus_xs_m"), 0.02) << *diag_;
     return;
   }
-  EXPECT_LE(json_number(*summary_, "rms_xm_minus_xs_m"), 0.0044) << *diag_;
-  EXPECT_LE(json_number(*summary_, "rms_fh_minus_fe_contact_n"), 0.1) << *diag_;
+  // Undisturbed, it is the paper's result: the simulator's figures for the same deployment
+  // (0.0022 m, 0.030 N), within what timing alone can add. Runs agree with the simulator to
+  // about 25 µm on x_m and 0.002 N RMS on f_e (docs/results/paper-scenario.md): 1 mm of RMS
+  // tracking is 40 times that, and 0.05 N is the paper's own contact-force bound, the one
+  // AgreesWithTheLockstepSimulator holds f_e to.
+  const runtime::Deployment d = test::paper_deployment();  // the executor keeps a reference
+  runtime::LockstepExecutor exec(d);
+  const runtime::SimResult sim = exec.run();
+  ASSERT_FALSE(sim.diverged);
+  EXPECT_LE(json_number(*summary_, "rms_xm_minus_xs_m"), sim.metrics.xm_minus_xs.rms() + 1e-3)
+      << "simulator " << sim.metrics.xm_minus_xs.rms() << "; " << *diag_;
+  EXPECT_LE(json_number(*summary_, "rms_fh_minus_fe_contact_n"),
+            sim.metrics.fh_minus_fe.rms() + 0.05)
+      << "simulator " << sim.metrics.fh_minus_fe.rms() << "; " << *diag_;
 }
 
 TEST_F(PaperRun, MeasuredMIsTheImposedMOfTheSampleUsedWithinOneMillisecond) {
@@ -309,17 +396,37 @@ class Kill : public ::testing::Test {
     }
     return std::nan("");
   }
-  // Safe mode left by itself, within `bound_s` of the kill (the restarted process has to be
-  // discovered first, 15-600 ms here), and not entered again up to just before the end (on the
-  // last tick the components stop one after the other, which a peer may see).
-  bool recovered(const std::string& component, double bound_s) {
+  // When the restarted `component` recorded its first row: the first row after the kill that
+  // follows a gap of more than 5 periods (its dead incarnation's last row is before the gap).
+  double rejoined(const std::string& component) {
+    const auto t = test::csv_column((dir_ / "run" / (component + ".csv")).string(), "t");
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      if (t[i] > kill_s_ - 0.01 && t[i] - t[i - 1] > 0.005) return t[i];
+    }
+    return std::nan("");
+  }
+  // A restart is the launcher seeing the death, a new process, its table from its
+  // predecessor's last row, a participant and discovery: 0.1-1 s on this 2-core machine
+  // (docs/distributed.md), which a loaded CI machine stretches. 1.5 s bounds that.
+  static constexpr double kRestartBound_s = 1.5;
+  // Once the restarted device publishes, the controller re-engages on the first samples of
+  // both devices stamped after its safe episode began (one relay delay, <= 0.2 s on the
+  // paper's profile and 10-45 ms at these kills), and the devices then take its commands
+  // (one more delay): 0.5 s bounds two worst-case delays with 0.1 s to spare.
+  static constexpr double kRecoveryBound_s = 0.5;
+
+  // Safe mode left by itself within `bound_s` of `from_s`, and not entered again up to just
+  // before the end (on the last tick the components stop one after the other, which a peer
+  // may see).
+  bool recovered(const std::string& component, double from_s, double bound_s) {
     const std::string f = (dir_ / "run" / (component + ".csv")).string();
     const auto t = test::csv_column(f, "t");
     const auto safe = test::csv_column(f, "safe");
-    if (t.empty() || t.back() < kill_s_ + bound_s) return false;
+    if (t.empty() || !(t.back() >= from_s + bound_s)) return false;
     for (std::size_t i = 0; i < t.size(); ++i) {
-      if (t[i] > kill_s_ + bound_s && t[i] < t.back() - 0.05 && safe[i] > 0.5) {
-        ADD_FAILURE() << component << " safe at t = " << t[i] << " (kill at " << kill_s_ << ")";
+      if (t[i] > from_s + bound_s && t[i] < t.back() - 0.05 && safe[i] > 0.5) {
+        ADD_FAILURE() << component << " safe at t = " << t[i] << " (kill at " << kill_s_
+                      << ", restarted at " << from_s << ")";
         return false;
       }
     }
@@ -349,9 +456,12 @@ TEST_F(Kill, SlaveKilledPutsControllerAndMasterInSafeModeWithinTenMsAndRestartRe
   EXPECT_LE(mst - kill_s_, 0.010);
   EXPECT_GE(json_number(summary_, "safe_episodes", "controller"), 1);
   // Data flows again from the restarted slave: both leave safe mode by themselves.
-  EXPECT_TRUE(recovered("controller", 1.5));
-  EXPECT_TRUE(recovered("master", 1.5));
-  EXPECT_TRUE(recovered("slave", 1.5));
+  const double back = rejoined("slave");
+  ASSERT_TRUE(std::isfinite(back)) << "no row of a restarted slave after the kill";
+  EXPECT_LE(back - kill_s_, kRestartBound_s);
+  EXPECT_TRUE(recovered("controller", back, kRecoveryBound_s));
+  EXPECT_TRUE(recovered("master", back, kRecoveryBound_s));
+  EXPECT_TRUE(recovered("slave", back, kRecoveryBound_s));
 }
 
 TEST_F(Kill, SlaveKilledWithoutRestartFailsTheRunAndSaysWhich) {
@@ -412,8 +522,11 @@ TEST_F(Kill, MasterKilledInContactResumesWhereTheOutagesPhysicsTookIt) {
   EXPECT_NEAR(x[gap], s.x, 1e-6) << "outage " << t_first - t_last << " s from x = " << x[gap - 1];
   EXPECT_NEAR(v[gap], s.v, 1e-6);
   // Back under control: every side leaves safe mode by itself.
-  EXPECT_TRUE(recovered("controller", 1.5));
-  EXPECT_TRUE(recovered("slave", 1.5));
+  const double back = rejoined("master");
+  ASSERT_TRUE(std::isfinite(back)) << "no row of a restarted master after the kill";
+  EXPECT_LE(back - kill_s_, kRestartBound_s);
+  EXPECT_TRUE(recovered("controller", back, kRecoveryBound_s));
+  EXPECT_TRUE(recovered("slave", back, kRecoveryBound_s));
 }
 
 // A component killed -9 twice in one run loses nothing it produced: every row it recorded

@@ -153,4 +153,35 @@ inline std::vector<double> csv_column(const std::string& path, const std::string
   return out;
 }
 
+// Several columns of a CSV file in one pass, by name (a name not in the header: empty).
+inline std::vector<std::vector<double>> csv_columns(const std::string& path,
+                                                    const std::vector<std::string>& names) {
+  std::ifstream in(path);
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<int> at(names.size(), -1);
+  std::stringstream hs(line);
+  for (int i = 0; std::getline(hs, cell, ','); ++i) {
+    for (std::size_t n = 0; n < names.size(); ++n) {
+      if (cell == names[n]) at[n] = i;
+    }
+  }
+  std::vector<std::vector<double>> out(names.size());
+  std::vector<double> row;
+  while (std::getline(in, line)) {
+    row.clear();
+    std::size_t from = 0;
+    for (;;) {
+      const std::size_t comma = line.find(',', from);
+      row.push_back(std::strtod(line.c_str() + from, nullptr));
+      if (comma == std::string::npos) break;
+      from = comma + 1;
+    }
+    for (std::size_t n = 0; n < names.size(); ++n) {
+      if (at[n] >= 0 && static_cast<std::size_t>(at[n]) < row.size()) out[n].push_back(row[at[n]]);
+    }
+  }
+  return out;
+}
+
 }  // namespace tether::test

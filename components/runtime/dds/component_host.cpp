@@ -25,6 +25,10 @@ ComponentHost::ComponentHost(const runtime::Deployment& d, const std::string& in
       safety_(setup_.inputs(), graph().input_max_ages(index()), d.period_s, setup_.logger()),
       signals_out_(ctx(), signals_topic(*d.find(instance)), d.dds.periodic_profile),
       table_(table_columns(setup_, {}), ticks(), first_row()) {
+  const auto& sigs = setup_.signals();
+  for (std::size_t i = 0; i < sigs.size(); ++i) {
+    if (sigs[i].format == fw::SignalFormat::kExact) table_.exact(2 + i);  // after k and t
+  }
   connect();
   conditions_.resize(inputs_.size());
   frame_.values().resize(setup_.signals().size());

@@ -100,6 +100,7 @@ ParticipantApp::ParticipantApp(const runtime::Deployment& d, const std::string& 
     sched_param sp{};
     sp.sched_priority = d.dds.realtime_priority;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    sched_fifo_ = rc == 0;
     if (rc != 0) {
       log_->warn("SCHED_FIFO {} refused ({}); running at normal priority", d.dds.realtime_priority,
                  std::strerror(rc));
@@ -215,6 +216,7 @@ void ParticipantApp::write_stats(long k) {
   js["max_input_age_ms"] = max_input_age_s_ * 1e3;
   js["loop_missed_periods"] = loop_missed_;
   js["loop_max_late_ms"] = loop_max_late_ms_;
+  js["sched_fifo"] = sched_fifo_;
   js["netns"] = network_namespace();
   js["address"] = ctx_->profiles().interface_address;
   nlohmann::ordered_json& tr = js["transit"];

@@ -127,6 +127,7 @@ class ParticipantApp {
   std::uint64_t samples_out_ = 0;
   std::uint64_t loop_missed_ = 0;
   double loop_max_late_ms_ = 0.0;
+  bool sched_fifo_ = false;  // the loop's thread runs under SCHED_FIFO (dds.realtime_priority)
   std::vector<std::pair<std::string, const TransitStats*>> transits_;
   std::int64_t epoch_ns_ = 0;
   long last_k_ = 0;

@@ -81,6 +81,11 @@ class Table {
     std::atomic_signal_fence(std::memory_order_release);
     data_[at + stride_ - 1] = 1.0;  // the row was written (hidden column)
   }
+  // Column c is written as the shortest text that reads back bit for bit (else 10 digits).
+  // A row recovered from a killed incarnation is written at 10 digits like every other.
+  void exact(std::size_t c) {
+    if (c < exact_.size()) exact_[c] = 1;
+  }
   bool write_csv(const std::string& path) const {
     std::FILE* f = std::fopen(path.c_str(), "w");
     if (!f) return false;
@@ -104,9 +109,9 @@ class Table {
       char* const end = buf.data() + buf.size();
       for (std::size_t c = 0; c < columns_.size(); ++c) {
         if (c) *p++ = ',';
-        p = std::to_chars(p, end, data_[stride_ * static_cast<std::size_t>(k) + c],
-                          std::chars_format::general, 10)
-                .ptr;
+        const double v = data_[stride_ * static_cast<std::size_t>(k) + c];
+        p = exact_[c] ? std::to_chars(p, end, v).ptr
+                      : std::to_chars(p, end, v, std::chars_format::general, 10).ptr;
       }
       *p++ = '\n';
       used = static_cast<std::size_t>(p - buf.data());
@@ -158,6 +163,7 @@ class Table {
   }
 
   std::vector<std::string> columns_;
+  std::vector<char> exact_ = std::vector<char>(columns_.size(), 0);
   std::size_t stride_;
   std::size_t n_;
   std::vector<double> heap_;

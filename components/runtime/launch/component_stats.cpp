@@ -72,8 +72,9 @@ Json components_json(const std::string& dir, const std::vector<std::string>& nam
     const Json ps = read_json(dir + "/" + name + ".process.json");
     Json c;
     for (const char* k : {"pid", "host", "exit", "restarts"}) c[k] = member(ps, k);
-    for (const char* k : {"deadline_misses", "loop_missed_periods", "ticks", "samples_in",
-                          "samples_out", "max_input_age_ms", "safe_episodes", "netns", "address"}) {
+    for (const char* k :
+         {"deadline_misses", "loop_missed_periods", "ticks", "samples_in", "samples_out",
+          "max_input_age_ms", "safe_episodes", "sched_fifo", "netns", "address"}) {
       c[k] = member(js, k);
     }
     for (const char* k : {"cpu_s", "rss_mb"}) c[k] = member(ps, k);

@@ -42,6 +42,8 @@ void CsvWriter::write(const double* values) {
       p = std::to_chars(p, end, v, std::chars_format::fixed, 6).ptr;
     } else if (cols[i].format == fw::SignalFormat::kFlag) {
       p = std::to_chars(p, end, v != 0.0 ? 1 : 0).ptr;
+    } else if (cols[i].format == fw::SignalFormat::kExact) {
+      p = std::to_chars(p, end, v).ptr;
     } else {
       p = std::to_chars(p, end, v, std::chars_format::general, 10).ptr;
     }

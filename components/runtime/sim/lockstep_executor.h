@@ -34,6 +34,8 @@ class LockstepExecutor {
  public:
   // Builds the graph; refuses one that holds a real-time-only component, naming it.
   explicit LockstepExecutor(const Deployment& deployment);
+  // It keeps a reference to the deployment: a temporary would dangle.
+  explicit LockstepExecutor(Deployment&&) = delete;
   ~LockstepExecutor();
   // Runs for the deployment's duration, or until divergence. Each row goes to `sink` when
   // given (the recorder, or a test).
