@@ -25,9 +25,10 @@ add_executable(tether-unit-tests
   unit/test_protocol.cpp
   unit/test_launch_json.cpp
   unit/test_run_inputs.cpp
+  unit/test_fault_attribution.cpp
 )
 target_link_libraries(tether-unit-tests PRIVATE tether_components tether_model tether_runtime tether_launch
-                      tether_monitor GTest::gtest_main)
+                      tether_monitor tether_soak GTest::gtest_main)
 target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-unit-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
@@ -83,9 +84,10 @@ set_tests_properties(cli.InstalledTether PROPERTIES TIMEOUT 120)
 # Multi-process tests on loopback. They run alone (RUN_SERIAL): six processes at 1 kHz each
 # need the two cores to themselves for the timing checks to mean anything.
 add_executable(tether-integration-tests integration/test_distributed.cpp
-  integration/test_newest_only.cpp integration/test_forged_commands.cpp)
+  integration/test_newest_only.cpp integration/test_forged_commands.cpp
+  integration/test_relay_faults_run.cpp)
 set(tether_integration_suites DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun NewestOnly
-    ForgedCommands)
+    ForgedCommands RelayFaultsRun)
 if(TETHER_EXAMPLES)
   target_sources(tether-integration-tests PRIVATE integration/test_examples_run.cpp)
   list(APPEND tether_integration_suites ExampleRun)
@@ -134,6 +136,14 @@ add_test(NAME e2e.MonitorInChromium
 set_tests_properties(e2e.MonitorInChromium PROPERTIES
   RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77
   ENVIRONMENT "TETHER_BIN=$<TARGET_FILE:tether>;TETHER_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/monitor;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules;DOMAIN=221")
+
+# Live-stream fidelity in headless Chromium: the page against /api/range, with a stream that
+# arrives 300 ms late (tether-monitor-feed's synthetic data on the real server and page).
+add_test(NAME e2e.MonitorStreamFidelity
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/stream_fidelity.cjs)
+set_tests_properties(e2e.MonitorStreamFidelity PROPERTIES
+  TIMEOUT 180 SKIP_RETURN_CODE 77
+  ENVIRONMENT "TETHER_FEED_BIN=$<TARGET_FILE:tether-monitor-feed>;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules")
 
 # Soak: the CI spec run for real (about 90 s, alone: six 1 kHz processes and faults), then its
 # folder re-evaluated with constraints tightened below what it achieved.
