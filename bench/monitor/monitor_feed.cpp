@@ -17,6 +17,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <thread>
 #include <vector>
@@ -94,7 +95,7 @@ int stream_index(const std::string& name) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int serve(int argc, char** argv) {
   CLI::App app{"Serve the monitor dashboard with synthetic 1 kHz data"};
   int port = 0;
   FeedOptions o;
@@ -159,4 +160,13 @@ int main(int argc, char** argv) {
   feeder.join();
   std::printf("frames sent: %llu\n", static_cast<unsigned long long>(server.frames_sent()));
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return serve(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tether-monitor-feed: %s\n", e.what());
+    return 1;
+  }
 }
