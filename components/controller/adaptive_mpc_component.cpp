@@ -10,7 +10,9 @@
 #include "controller/recorded_inputs.h"
 #include "framework/registry.h"
 
+#include <cmath>
 #include <limits>
+#include <string>
 
 namespace tether {
 namespace {
@@ -75,6 +77,19 @@ class AdaptiveMpcComponent : public fw::Component {
     if (tick.safe) cmd.f_cm = cmd.f_cs = 0.0;  // devices in safe mode ignore them anyway
     command_.write(cmd);
     record(cmd, tm);
+  }
+
+  // A restarted controller keeps what its predecessor learnt: θ̂ from its last row. Starting
+  // again from θ̂_init (1/M2 at twice the slave's) made the loop oscillate at a 0.2 s round
+  // trip and diverge 4.8 s after a kill in the one-hour soak.
+  void resume(const fw::RecordedState& last) override {
+    model::Theta theta;
+    for (int i = 0; i < 7; ++i) {
+      const double v = last.at("theta" + std::to_string(i + 1), std::nan(""));
+      if (!std::isfinite(v)) return;  // nothing usable recorded: start afresh
+      theta(i) = v;
+    }
+    controller_.resume(theta, last.t);
   }
 
   fw::Counters counters() const override {

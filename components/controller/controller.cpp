@@ -153,11 +153,14 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   if (!core_.started() || restart_pending_) {
     // After a safe-mode restart the history before k holds u_init, which the devices never
     // applied (they held): nothing before this tick may be identified from.
-    if (restart_pending_) refused_until_ = std::max(refused_until_, t_k - params_.period_s);
+    if (restart_pending_ || resumed_) {
+      refused_until_ = std::max(refused_until_, t_k - params_.period_s);
+    }
     tool_.reset(ms.x, ms.v, ms.force, ss.force);
-    const model::Theta learnt = core_.last().theta;
-    core_.start(k, core_.started() ? &learnt : nullptr);
+    const model::Theta learnt = core_.started() ? core_.last().theta : resumed_theta_;
+    core_.start(k, core_.started() || resumed_ ? &learnt : nullptr);
     restart_pending_ = false;
+    resumed_ = false;
     suspended_ = false;
     sample_time_ = ss.stamp;
   } else if (params_.gains.sample_clock) {
@@ -201,6 +204,14 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   tm.identifying = identify;
   out.telemetry = tm;
   return out;
+}
+
+void Controller::resume(const model::Theta& theta, double t_last) {
+  const model::ControllerGains& g = params_.gains;
+  resumed_theta_ = theta.cwiseMax(g.theta_min).cwiseMin(g.theta_max);
+  resumed_ = true;
+  suspended_ = true;
+  suspended_since_ = t_last;
 }
 
 }  // namespace tether

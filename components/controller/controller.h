@@ -86,6 +86,12 @@ class Controller {
     suspended_since_ = since;
   }
 
+  // A restarted process, before its first step: continue with the estimates its predecessor
+  // last recorded (what it learnt of the plant), from the first measurements of both devices
+  // taken after its last row at `t_last`, identifying only once the devices echo one of its
+  // own commands. θ̂ is projected into its bounds.
+  void resume(const model::Theta& theta, double t_last);
+
   const model::AdaptivePredictiveController& core() const { return core_; }
   const model::RoundTripEstimator& round_trip() const { return round_trip_; }
 
@@ -103,6 +109,8 @@ class Controller {
   bool suspended_ = false;         // restart pending after suspend(): wait for fresh samples
   double suspended_since_ = 0.0;   // samples stamped at or before it are from before the outage
   double refused_until_ = -1e300;  // send time of the newest command the devices refused
+  bool resumed_ = false;           // the first start takes resumed_theta_ (resume())
+  model::Theta resumed_theta_ = model::Theta::Zero();
 };
 
 }  // namespace tether

@@ -145,5 +145,34 @@ TEST_F(ControllerRefused, ARestartAfterSafeModeWaitsForSamplesTakenAfterTheOutag
   EXPECT_FALSE(out.telemetry.identifying) << "nothing it sent has come back yet";
 }
 
+// A restarted controller process continues with what its predecessor learnt: θ̂ from the last
+// recorded row (projected into its bounds), not θ̂_init. It starts from measurements taken
+// after that row, and identifies only once the devices echo one of its own commands.
+TEST_F(ControllerRefused, AResumedControllerStartsFromTheRecordedEstimates) {
+  const model::ControllerGains& g = test::controller_params(d_).gains;
+  model::Theta recorded = 0.5 * (g.theta_min + g.theta_max);
+  recorded(6) = g.theta_max(6) + 1.0;  // out of bounds: projected
+  const double t_last = 1.0;
+  controller_.resume(recorded, t_last);
+  ControllerOutput out;
+  long first_active = -1;
+  long identifying_from = -1;
+  for (long k = 1000; k < 1300; ++k) {
+    out = step(k, false);
+    if (first_active < 0 && out.telemetry.active) {
+      first_active = k;
+      model::Theta expected = recorded;
+      expected(6) = g.theta_max(6);
+      EXPECT_EQ(out.telemetry.theta, expected) << "k = " << k;
+    }
+    if (identifying_from < 0 && out.telemetry.identifying) identifying_from = k;
+  }
+  ASSERT_GE(first_active, 0);
+  // The plant's samples are stamped t - 30 ms: the first after t_last = 1 s comes at 1031.
+  EXPECT_EQ(first_active, 1000 + std::lround(kEchoLag / 2 / kTs) + 1);
+  // Identification waits for the echo of a command this incarnation sent (60 ms later).
+  EXPECT_EQ(identifying_from, first_active - 1 + std::lround(kEchoLag / kTs) + 1);
+}
+
 }  // namespace
 }  // namespace tether
