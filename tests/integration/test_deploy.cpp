@@ -243,7 +243,15 @@ TEST(Deploy, SecuredEachHostGetsOnlyItsOwnKeysAndNoneAreLeft) {
                                    "--set",
                                    "duration_s=3",
                                    "--set",
-                                   "dds.security.dir=" + ks};
+                                   "dds.security.dir=" + ks,
+                                   // Secured discovery across the two namespaces took more
+                                   // than the default 10 s in 1 of 6 runs on a quiet machine
+                                   // (nothing matched between the hosts; otherwise 4.7 s in
+                                   // all): an authentication request that reaches a participant
+                                   // which has not yet seen the sender is dropped and only sent
+                                   // again later. What is tested here is where the keys go.
+                                   "--set",
+                                   "dds.discovery_timeout_s=30"};
   for (const auto& s : runners(kTwo)) args.push_back(s);
   test::Tether t(args);
   const std::string remote = "/tmp/tether-run-" + std::to_string(t.pid()) + "-";
