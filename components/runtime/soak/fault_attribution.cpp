@@ -36,7 +36,8 @@ Attribution attribute(const std::vector<SoakFault>& faults, std::size_t i, const
   const SoakFault& f = faults[i];
   Attribution a;
   a.fired_at_s = fired_at(faults, i, fired);
-  const double end = std::max(f.end_s(), a.fired_at_s + f.duration_s);
+  a.end_s = std::max(f.end_s(), a.fired_at_s + f.duration_s);
+  const double end = a.end_s;
   const double limit = end + f.recover_within_s;
   const double stamp_slack = 2.0 * period;
   double next_fault = 1e300;

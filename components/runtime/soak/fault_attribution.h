@@ -32,6 +32,7 @@ using FiredFaults = std::map<std::size_t, Fired>;
 
 struct Attribution {
   double fired_at_s = 0.0;
+  double end_s = 0.0;    // the fault's end: its schedule, or its firing plus its duration
   bool engaged = false;  // some episode belongs to the fault
   double engaged_at_s = 0.0;
   double recovered_at_s = 0.0;  // the end of its last episode (the fault's end if none)

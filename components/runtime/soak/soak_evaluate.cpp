@@ -174,7 +174,7 @@ std::vector<FaultOutcome> fault_outcomes(const SoakSpec& spec, const FiredFaults
     o.recovered_at_s = at.recovered_at_s;
     o.recovery_s = at.recovery_s;
     const bool ongoing = at.ongoing;
-    const double end = std::max(f.end_s(), o.fired_at_s + f.duration_s);
+    const double end = at.end_s;
     const bool reached = o.fired_at_s < static_cast<double>(ran) * period;
     o.pass = reached && o.applied && !ongoing && o.recovery_s <= f.recover_within_s &&
              (o.engaged || !f.expect_safe);
