@@ -39,6 +39,7 @@ add_custom_command(
 
 add_library(tether_monitor
   stream_ring.cpp
+  stream_plan.cpp
   decimator.cpp
   monitor_store.cpp
   replay_loader.cpp

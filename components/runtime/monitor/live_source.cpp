@@ -99,6 +99,8 @@ RunMeta live_meta(const runtime::Deployment& d) {
   m.domain = d.dds.domain;
   for (const runtime::InstanceSpec& c : d.components) m.components.push_back(c.name);
   set_theta_bounds(d, m);
+  const runtime::Graph g(d);
+  m.streams = plan_streams(runtime::RecordingLayout(d, g), g);
   return m;
 }
 
@@ -124,17 +126,7 @@ struct LiveSource::Impl {
     cmd_egress.resize(kCommandRing);
     cmd_imposed.resize(kCommandRing);
     const auto& p = d.dds.monitor_profile;
-    for (std::size_t st = 0; st < kStreams; ++st) {
-      for (const std::string& c : stream_columns(static_cast<Stream>(st))) {
-        ColumnSource src;
-        const std::size_t i = layout.index(c);
-        if (i != runtime::RecordingLayout::kNone &&
-            layout.columns()[i].source == runtime::Column::Source::kSignal) {
-          src = {layout.columns()[i].node, layout.columns()[i].signal};
-        }
-        sources[st].push_back(src);
-      }
-    }
+    for (std::size_t i = 0; i < store.plan().size(); ++i) plan_sources(store.plan()[i], i);
     const std::size_t a = layout.index("active");
     if (a != runtime::RecordingLayout::kNone) active_signal = layout.columns()[a].signal;
     const auto& names = graph.nodes();
@@ -155,6 +147,29 @@ struct LiveSource::Impl {
         count, [this](const msg::ComponentHealth& m) { on_health(m); }));
   }
   ~Impl() { ctx.shutdown(); }  // before the taps the readers point to go away
+
+  // Where each of a stream's columns comes from: a signal of an instance, through the
+  // recording's layout, which names it.
+  void plan_sources(const StreamSpec& spec, std::size_t index) {
+    std::vector<ColumnSource> src;
+    for (const StreamColumn& c : spec.columns) {
+      ColumnSource cs;
+      if (c.layout != runtime::RecordingLayout::kNone &&
+          layout.columns()[c.layout].source == runtime::Column::Source::kSignal) {
+        cs = {layout.columns()[c.layout].node, layout.columns()[c.layout].signal};
+      }
+      src.push_back(cs);
+    }
+    if (spec.curated) {
+      sources[spec.curated_index] = std::move(src);
+      return;
+    }
+    OwnStream own;
+    own.index = index;
+    for (const ColumnSource& cs : src) own.signals.push_back(cs.signal);
+    own.values.resize(src.size());
+    own_streams[spec.node].push_back(std::move(own));
+  }
 
   // A frame of one instance's signals: every stream whose columns it holds gets a row.
   void on_frame(std::size_t node, const msg::SignalFrame& m) {
@@ -178,6 +193,15 @@ struct LiveSource::Impl {
       if (s == Stream::kMaster) remember_master(v);
       if (s == Stream::kSlave) v[2] = tool_x(t, v[1]);
       store.push(s, t, v);
+    }
+    // Its own stream, if the curated ones do not draw it: only this listener writes it.
+    for (OwnStream& own : own_streams[node]) {
+      for (std::size_t c = 0; c < own.signals.size(); ++c) {
+        own.values[c] = own.signals[c] < m.values().size()
+                            ? static_cast<float>(m.values()[own.signals[c]])
+                            : std::nanf("");
+      }
+      store.push(own.index, t, own.values.data());
     }
   }
   void remember_master(const float* v) {
@@ -258,6 +282,14 @@ struct LiveSource::Impl {
   runtime::Graph graph;
   runtime::RecordingLayout layout;
   std::vector<ColumnSource> sources[kStreams];
+  // An instance's own stream: its index in the plan, the signals of its columns, a buffer.
+  struct OwnStream {
+    std::size_t index = 0;
+    std::vector<std::size_t> signals;
+    std::vector<float> values;
+  };
+  std::vector<std::vector<OwnStream>> own_streams =
+      std::vector<std::vector<OwnStream>>(graph.nodes().size());
   std::size_t active_signal = static_cast<std::size_t>(-1);
   std::mutex mu;  // the derived state below: listeners of different readers run concurrently
   model::VirtualTool tool;

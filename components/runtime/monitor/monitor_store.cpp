@@ -24,23 +24,6 @@ const char* state_name(std::uint8_t s) {
 
 }  // namespace
 
-const std::vector<std::string>& stream_columns(Stream s) {
-  static const std::vector<std::string> cols[kStreams] = {
-      {"d", "m", "q", "dq_dt", "dd_dt", "delay_margin", "delay_model_error", "theta1", "theta2",
-       "theta3", "theta4", "theta5", "theta6", "theta7", "mode"},
-      {"x_m", "f_h"},
-      {"x_s", "f_e", "x_t"},
-      {"fh_star"},
-      {"d_imposed", "tau1", "tau2"},
-  };
-  return cols[static_cast<std::size_t>(s)];
-}
-
-const char* stream_name(Stream s) {
-  static const char* names[kStreams] = {"telemetry", "master", "slave", "operator", "imposed"};
-  return names[static_cast<std::size_t>(s)];
-}
-
 std::int64_t monotonic_now_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -59,18 +42,27 @@ void append_number(std::string& out, double v) {
 
 MonitorStore::MonitorStore(const RunMeta& meta, double history_s)
     : meta_(meta), health_(meta.components.size()) {
+  if (meta_.streams.empty()) meta_.streams = curated_streams();
   // 10 % more than the history, so a frame being read is never overwritten under it.
   const auto rows = static_cast<std::size_t>(std::ceil(1.1 * history_s / meta.period_s)) + 16;
-  for (std::size_t i = 0; i < kStreams; ++i) {
-    const auto s = static_cast<Stream>(i);
-    // The relay stamps measurement samples at up to its own rate; the rest at the period.
-    streams_.emplace_back(stream_name(s), stream_columns(s), rows);
+  curated_at_.fill(StreamColumn::kNone);
+  for (std::size_t i = 0; i < meta_.streams.size(); ++i) {
+    const StreamSpec& s = meta_.streams[i];
+    std::vector<std::string> names;
+    for (const StreamColumn& c : s.columns) names.push_back(c.name);
+    streams_.emplace_back(s.name, std::move(names), rows);
+    if (s.curated) curated_at_[s.curated_index] = i;
   }
 }
 
 void MonitorStore::push(Stream s, double t, const float* v) {
+  const std::size_t i = curated_at_[static_cast<std::size_t>(s)];
+  if (i != StreamColumn::kNone) push(i, t, v);
+}
+
+void MonitorStore::push(std::size_t stream, double t, const float* v) {
   std::lock_guard<std::mutex> lock(mu_);
-  streams_[static_cast<std::size_t>(s)].push(t, v);
+  streams_[stream].push(t, v);
 }
 
 std::size_t MonitorStore::component_index(const std::string& name) const {
@@ -121,21 +113,24 @@ double MonitorStore::latest_time() const {
 }
 
 std::uint64_t MonitorStore::pushed(Stream s) const {
+  const std::size_t i = curated_at_[static_cast<std::size_t>(s)];
+  if (i == StreamColumn::kNone) return 0;
   std::lock_guard<std::mutex> lock(mu_);
-  return streams_[static_cast<std::size_t>(s)].pushed();
+  return streams_[i].pushed();
 }
 
 MonitorStore::Progress MonitorStore::progress(const Progress& since, double& oldest) const {
   std::lock_guard<std::mutex> lock(mu_);
   Progress now;
+  now.pushed.resize(streams_.size());
   oldest = std::numeric_limits<double>::infinity();
-  for (std::size_t s = 0; s < kStreams; ++s) {
+  for (std::size_t s = 0; s < streams_.size(); ++s) {
     const StreamRing& ring = streams_[s];
+    const std::uint64_t before = s < since.pushed.size() ? since.pushed[s] : 0;
     now.pushed[s] = ring.pushed();
     now.latest = std::max(now.latest, ring.last_time());
-    if (now.pushed[s] > since.pushed[s]) {
-      oldest = std::min(oldest, ring.time(std::max(since.pushed[s], ring.first())));
-    }
+    if (now.pushed[s] > before)
+      oldest = std::min(oldest, ring.time(std::max(before, ring.first())));
   }
   return now;
 }
@@ -262,6 +257,15 @@ std::string MonitorStore::meta_json() const {
   j["theta_min"] = lo;
   j["theta_max"] = hi;
   j["components"] = meta_.components;
+  nlohmann::ordered_json streams = nlohmann::ordered_json::array();
+  for (const StreamSpec& s : meta_.streams) {
+    nlohmann::ordered_json cols = nlohmann::ordered_json::array();
+    for (const StreamColumn& c : s.columns) {
+      cols.push_back({{"name", c.name}, {"unit", c.unit}, {"drawn", c.drawn}});
+    }
+    streams.push_back({{"name", s.name}, {"curated", s.curated}, {"columns", cols}});
+  }
+  j["streams"] = streams;
   return j.dump();
 }
 

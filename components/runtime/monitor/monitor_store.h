@@ -11,16 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "runtime/monitor/stream_plan.h"
 #include "runtime/monitor/stream_ring.h"
 
 namespace tether::monitor {
-
-enum class Stream : std::size_t { kTelemetry, kMaster, kSlave, kOperator, kImposed };
-constexpr std::size_t kStreams = 5;
-
-// The columns of each stream, as the dashboard names them.
-const std::vector<std::string>& stream_columns(Stream s);
-const char* stream_name(Stream s);
 
 struct ComponentStatus {
   // From the component's own ComponentHealth messages.
@@ -52,6 +46,8 @@ struct RunMeta {
   int domain = 0;
   // The instances the health panel lists, in the deployment's order.
   std::vector<std::string> components;
+  // The streams the store holds (stream_plan.h); empty: the five curated ones, every column.
+  std::vector<StreamSpec> streams;
   // A component heard nothing from for this long while others were heard shows as lost...
   double lost_after_s = 0.3;
   // ...and so does every component when nothing at all was heard for this long.
@@ -63,8 +59,10 @@ class MonitorStore {
   // Rings long enough for `history_s` of data at the period.
   MonitorStore(const RunMeta& meta, double history_s);
 
-  // Allocation-free: the 1 kHz path.
+  // Allocation-free: the 1 kHz path. A curated stream the plan left out takes nothing.
   void push(Stream s, double t, const float* v);
+  // By the stream's index in plan(); `v` holds its columns' values.
+  void push(std::size_t stream, double t, const float* v);
   void heard(std::size_t component, std::int64_t now_ns);
   void set_alive(std::size_t component, int alive, bool lost_now);
   // Health messages (a few Hz): may allocate.
@@ -72,6 +70,9 @@ class MonitorStore {
   void set_replay_verdict(std::size_t component, const ComponentStatus& s);
 
   const RunMeta& meta() const { return meta_; }
+  const std::vector<StreamSpec>& plan() const { return meta_.streams; }
+  // Where a curated stream is in plan() (StreamColumn::kNone: left out).
+  std::size_t index_of(Stream s) const { return curated_at_[static_cast<std::size_t>(s)]; }
   // The index of an instance in meta().components; its size when there is no such one.
   std::size_t component_index(const std::string& name) const;
   double latest_time() const;
@@ -79,8 +80,8 @@ class MonitorStore {
 
   // How far every stream has come: what a live client has been sent up to.
   struct Progress {
-    std::array<std::uint64_t, kStreams> pushed{};  // rows pushed into each stream so far
-    double latest = 0.0;                           // the newest time over all streams
+    std::vector<std::uint64_t> pushed;  // rows pushed into each stream so far (none: 0)
+    double latest = 0.0;                // the newest time over all streams
   };
   // The progress now, in one lock, and in `oldest` the time of the oldest row any stream
   // received after `since` (+inf when none). A stream that stalled and then delivers its
@@ -98,6 +99,7 @@ class MonitorStore {
   RunMeta meta_;
   mutable std::mutex mu_;
   std::vector<StreamRing> streams_;
+  std::array<std::size_t, kStreams> curated_at_{};
   std::vector<ComponentStatus> health_;  // one per meta_.components
 };
 

@@ -39,6 +39,53 @@ std::string json_member(const std::string& text, const std::string& within,
   return text.substr(v, e - v);
 }
 
+// The columns to read: `t`, then every recording column the plan draws, and what the monitor
+// derives from (active, tau1, tau2), each once, in the plan's order.
+std::vector<std::string> columns_to_read(const runtime::RecordingLayout& layout,
+                                         const std::vector<StreamSpec>& plan) {
+  std::vector<std::string> need = {"t"};
+  auto add = [&need](const std::string& c) {
+    if (std::find(need.begin(), need.end(), c) == need.end()) need.push_back(c);
+  };
+  for (const StreamSpec& s : plan) {
+    for (const StreamColumn& c : s.columns) {
+      if (c.layout != runtime::RecordingLayout::kNone) add(layout.columns()[c.layout].name);
+    }
+  }
+  for (const char* c : {"active", "tau1", "tau2"}) {
+    if (layout.index(c) != runtime::RecordingLayout::kNone) add(c);
+  }
+  return need;
+}
+
+// recording.csv's header, checked against the deployment: every column its layout records
+// must be there (a file that lacks one is not this run's recording). Sets the plan and the
+// columns to read.
+std::map<std::string, std::size_t> recording_header(std::istream& in, const std::string& path,
+                                                    RunRecording& out) {
+  std::string line;
+  if (!std::getline(in, line) || line.empty())
+    throw ReplayError(path + ":1: empty (no header row)");
+  std::map<std::string, std::size_t> col;
+  std::stringstream hs(line);
+  std::string cell;
+  for (std::size_t i = 0; std::getline(hs, cell, ','); ++i) col[cell] = i;
+  try {
+    const runtime::Graph g(out.deployment);
+    const runtime::RecordingLayout layout(out.deployment, g);
+    for (const runtime::Column& c : layout.columns()) {
+      if (!col.count(c.name)) throw ReplayError(path + ":1: no column '" + c.name + "'");
+    }
+    out.streams = plan_streams(layout, g);
+    out.names = columns_to_read(layout, out.streams);
+  } catch (const ReplayError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ReplayError(std::string(e.what()));
+  }
+  return col;
+}
+
 }  // namespace
 
 double imposed_round_trip(const double* t, const double* tau1, const double* tau2, std::size_t n,
@@ -81,32 +128,14 @@ RunRecording load_run_folder(const std::string& run_dir) {
     throw ReplayError(std::string(e.what()));
   }
 
-  // recording.csv: the header names the columns; every row has all of them.
   std::ifstream in(rec_path);
-  std::string line;
-  if (!std::getline(in, line) || line.empty()) {
-    throw ReplayError(rec_path.string() + ":1: empty (no header row)");
-  }
-  std::map<std::string, std::size_t> col;
-  {
-    std::stringstream hs(line);
-    std::string cell;
-    for (std::size_t i = 0; std::getline(hs, cell, ','); ++i) col[cell] = i;
-  }
-  const std::vector<std::string> need = {
-      "t",      "x_m",    "x_s",    "x_t",    "f_h",    "f_e",          "fh_star",
-      "d",      "m",      "q",      "dq_dt",  "dd_dt",  "delay_margin", "delay_model_error",
-      "tau1",   "tau2",   "theta1", "theta2", "theta3", "theta4",       "theta5",
-      "theta6", "theta7", "active"};
+  const std::map<std::string, std::size_t> col = recording_header(in, rec_path.string(), out);
+  const std::vector<std::string>& need = out.names;
   std::vector<std::size_t> idx;
-  for (const auto& c : need) {
-    const auto it = col.find(c);
-    if (it == col.end()) throw ReplayError(rec_path.string() + ":1: no column '" + c + "'");
-    idx.push_back(it->second);
-  }
+  for (const auto& c : need) idx.push_back(col.at(c));
+  std::string line;
   std::vector<std::vector<double>>& v = out.columns;
   v.assign(need.size(), {});
-  out.names = need;
   std::vector<double> cells;
   bool ends_with_newline = true;
   for (long ln = 2; std::getline(in, line); ++ln) {
@@ -136,6 +165,47 @@ RunRecording load_run_folder(const std::string& run_dir) {
   return out;
 }
 
+const std::vector<double>* RunRecording::find(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? nullptr : &columns[static_cast<std::size_t>(it - names.begin())];
+}
+
+namespace {
+
+// Every stream of the plan, row by row: the recording's columns, and what the monitor
+// derives (the controller's mode from `active`, the imposed round trip from tau1 and tau2).
+void fill_streams(const RunRecording& rec, MonitorStore& store) {
+  const std::size_t n = rec.rows();
+  const double* t = rec.columns[0].data();
+  const std::vector<double>* tau1 = rec.find("tau1");
+  const std::vector<double>* tau2 = rec.find("tau2");
+  const std::vector<double>* active = rec.find("active");
+  const auto& plan = store.plan();
+  std::vector<std::vector<const std::vector<double>*>> src(plan.size());
+  std::size_t widest = 0;
+  for (std::size_t s = 0; s < plan.size(); ++s) {
+    for (const StreamColumn& c : plan[s].columns) src[s].push_back(rec.find(c.name));
+    widest = std::max(widest, plan[s].columns.size());
+  }
+  const std::size_t imposed = store.index_of(Stream::kImposed);
+  const std::size_t telemetry = store.index_of(Stream::kTelemetry);
+  std::vector<float> row(widest);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t s = 0; s < plan.size(); ++s) {
+      for (std::size_t c = 0; c < src[s].size(); ++c) {
+        row[c] = src[s][c] ? static_cast<float>((*src[s][c])[i]) : std::nanf("");
+      }
+      if (s == telemetry && active) row[src[s].size() - 1] = static_cast<float>((*active)[i]);
+      if (s == imposed && tau1 && tau2) {
+        row[0] = static_cast<float>(imposed_round_trip(t, tau1->data(), tau2->data(), n, i));
+      }
+      store.push(s, t[i], row.data());
+    }
+  }
+}
+
+}  // namespace
+
 const std::vector<double>& RunRecording::col(const std::string& name) const {
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end()) throw std::out_of_range("no column " + name);
@@ -162,9 +232,7 @@ std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
   const fs::path dir(run_dir);
   const runtime::Deployment& d = rec.deployment;
   const std::string& summary = rec.summary;
-  const std::vector<std::string>& need = rec.names;
   const std::vector<std::vector<double>>& v = rec.columns;
-  const std::size_t n = rec.rows();
 
   RunMeta meta;
   meta.mode = "replay";
@@ -176,43 +244,9 @@ std::unique_ptr<MonitorStore> load_replay(const std::string& run_dir) {
   meta.domain = d.dds.domain;
   for (const runtime::InstanceSpec& c : d.components) meta.components.push_back(c.name);
   set_theta_bounds(d, meta);
+  meta.streams = rec.streams;
   auto store = std::make_unique<MonitorStore>(meta, std::max(meta.end_s, d.duration_s) + 1.0);
-  auto at = [&](const char* name, std::size_t i) {
-    const auto k = std::find(need.begin(), need.end(), name) - need.begin();
-    return static_cast<float>(v[static_cast<std::size_t>(k)][i]);
-  };
-  const double* t = v[0].data();
-  const auto k1 = std::find(need.begin(), need.end(), "tau1") - need.begin();
-  const auto k2 = std::find(need.begin(), need.end(), "tau2") - need.begin();
-  const double* tau1 = v[static_cast<std::size_t>(k1)].data();
-  const double* tau2 = v[static_cast<std::size_t>(k2)].data();
-  for (std::size_t i = 0; i < n; ++i) {
-    const float tel[15] = {at("d", i),
-                           at("m", i),
-                           at("q", i),
-                           at("dq_dt", i),
-                           at("dd_dt", i),
-                           at("delay_margin", i),
-                           at("delay_model_error", i),
-                           at("theta1", i),
-                           at("theta2", i),
-                           at("theta3", i),
-                           at("theta4", i),
-                           at("theta5", i),
-                           at("theta6", i),
-                           at("theta7", i),
-                           at("active", i)};
-    store->push(Stream::kTelemetry, t[i], tel);
-    const float ms[2] = {at("x_m", i), at("f_h", i)};
-    store->push(Stream::kMaster, t[i], ms);
-    const float ss[3] = {at("x_s", i), at("f_e", i), at("x_t", i)};
-    store->push(Stream::kSlave, t[i], ss);
-    const float op[1] = {at("fh_star", i)};
-    store->push(Stream::kOperator, t[i], op);
-    const float im[3] = {static_cast<float>(imposed_round_trip(t, tau1, tau2, n, i)),
-                         static_cast<float>(tau1[i]), static_cast<float>(tau2[i])};
-    store->push(Stream::kImposed, t[i], im);
-  }
+  fill_streams(rec, *store);
 
   // Health: what summary.json says of each process (a sim run has none).
   for (std::size_t c = 0; c < meta.components.size(); ++c) {

@@ -1,7 +1,7 @@
 // `tether monitor --replay RUN_DIR`: a finished run folder loaded into a MonitorStore, so the
 // dashboard shows it exactly as it showed the live run. The folder is checked whole before
 // anything is served: a missing folder, a missing or unreadable summary.json or
-// deployment.resolved.yaml, a recording.csv without a column the dashboard needs, or a
+// deployment.resolved.yaml, a recording.csv without a column its deployment records, or a
 // truncated row is an error naming the file (and line).
 #pragma once
 
@@ -21,14 +21,16 @@ class ReplayError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A run folder read and checked: its deployment, summary.json and the recording's columns
-// the monitor and the figures use (`t`, positions, forces, delay, θ̂, ...), whole.
+// A run folder read and checked: its deployment, summary.json, the dashboard's plan of it
+// (stream_plan.h) and the recording's columns that plan draws, whole.
 struct RunRecording {
   runtime::Deployment deployment;
   std::string summary;
+  std::vector<StreamSpec> streams;
   std::vector<std::string> names;            // the columns read, in this order
   std::vector<std::vector<double>> columns;  // one per name, one value per row
   const std::vector<double>& col(const std::string& name) const;
+  const std::vector<double>* find(const std::string& name) const;  // nullptr: not read
   std::size_t rows() const { return columns.empty() ? 0 : columns[0].size(); }
 };
 

@@ -41,11 +41,41 @@ const CHARTS = [
     ['telemetry', 'theta7', '1/M2', 'theta6', '#5d4037']] },
 ];
 const THETA_NAMES = ['K1/M1', 'D1/M1', '1/M1', 'fh*/M1', 'K2/M2', 'D2/M2', '1/M2'];
+const PALETTE = ['#1565c0', '#ef6c00', '#2e7d32', '#c62828', '#6a1b9a', '#00838f', '#5d4037',
+  '#9e9e9e'];
+
+// The charts of this run, from the server's plan of it (meta.streams): each curated chart
+// with the series this graph records (none: no chart), then, for every stream of its own (an
+// instance the curated charts do not draw), one chart per unit, so no axis mixes units.
+function chartSpecs() {
+  if (!meta.streams) return CHARTS;
+  const drawn = new Set();
+  for (const s of meta.streams) {
+    for (const c of s.columns) if (c.drawn) drawn.add(s.name + '.' + c.name);
+  }
+  const specs = [];
+  for (const c of CHARTS) {
+    const series = c.series.filter((s) => drawn.has(s[0] + '.' + s[1]));
+    if (series.length) specs.push({ ...c, series });
+  }
+  for (const s of meta.streams.filter((x) => !x.curated)) {
+    const units = [...new Set(s.columns.map((c) => c.unit))];
+    units.forEach((u, i) => {
+      const cols = s.columns.filter((c) => c.unit === u);
+      specs.push({
+        id: `own-${s.name}-${i}`,
+        title: `${s.name}: ${cols.map((c) => c.name).join(', ')}${u ? ' [' + u + ']' : ''}`,
+        series: cols.map((c, j) => [s.name, c.name, c.name, 1, PALETTE[j % PALETTE.length]]),
+      });
+    });
+  }
+  return specs;
+}
 
 // What tests and benchmarks read (the page's state, not a copy of the DOM).
 const hook = {
   frames: 0, fps: 0, points: {}, last: {}, health: [], bytes: 0, renderMs: [], errors: 0,
-  mode: '', paused: false, transitions: [], lagS: [], heldByPause: 0, span: 0,
+  mode: '', paused: false, transitions: [], lagS: [], heldByPause: 0, span: 0, charts: [],
 };
 window.__tether = hook;
 hook.renderNow = () => render();
@@ -84,7 +114,9 @@ function makeCharts() {
   const box = document.getElementById('charts');
   box.innerHTML = '';
   const w = chartWidth();
-  for (const c of CHARTS) {
+  hook.charts = [];
+  for (const c of chartSpecs()) {
+    hook.charts.push({ id: c.id, title: c.title, series: c.series.map((x) => x[0] + '.' + x[1]) });
     const div = el('div', { class: 'chart', id: 'chart-' + c.id, 'data-points': '0' });
     div.appendChild(el('h3', {}, c.title));
     box.appendChild(div);
@@ -252,6 +284,7 @@ function renderHealth(rows, seq = null, sent = null) {
 function renderTheta() {
   const body = document.querySelector('#theta tbody');
   body.innerHTML = '';
+  if (!charts.theta) return;  // this graph has no adaptive controller's estimates
   for (let i = 0; i < 7; i++) {
     const v = hook.last['telemetry.theta' + (i + 1)];
     const tr = el('tr');
@@ -370,6 +403,10 @@ async function main() {
   document.getElementById('run').textContent =
     `${meta.deployment} (${meta.mode}${meta.mode === 'live' ? ', domain ' + meta.domain : ''})`;
   makeCharts();
+  if (!charts.theta) {
+    document.getElementById('theta').hidden = true;
+    document.getElementById('theta-title').hidden = true;
+  }
   const sel = document.getElementById('window');
   if (meta.mode === 'replay') {
     // A replay opens on the whole run: a window of exactly its length, first in the list.
