@@ -16,6 +16,7 @@ add_executable(tether-unit-tests
   unit/test_rtt_trace_file.cpp
   unit/test_topology.cpp
   unit/test_monitor_decimator.cpp
+  unit/test_monitor_plan.cpp
   unit/test_relay_faults.cpp
   unit/test_command_checks.cpp
   unit/test_table_recovery.cpp
@@ -89,8 +90,9 @@ add_executable(tether-integration-tests integration/test_distributed.cpp
 set(tether_integration_suites DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun NewestOnly
     ForgedCommands RelayFaultsRun)
 if(TETHER_EXAMPLES)
-  target_sources(tether-integration-tests PRIVATE integration/test_examples_run.cpp)
-  list(APPEND tether_integration_suites ExampleRun)
+  target_sources(tether-integration-tests PRIVATE integration/test_examples_run.cpp
+                 integration/test_lockstep_run.cpp)
+  list(APPEND tether_integration_suites ExampleRun LockstepRun)
 endif()
 target_link_libraries(tether-integration-tests PRIVATE tether_components tether_runtime tether_dds GTest::gtest_main)
 target_include_directories(tether-integration-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -136,6 +138,16 @@ add_test(NAME e2e.MonitorInChromium
 set_tests_properties(e2e.MonitorInChromium PROPERTIES
   RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77
   ENVIRONMENT "TETHER_BIN=$<TARGET_FILE:tether>;TETHER_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/monitor;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules;DOMAIN=221")
+
+# Any graph on the dashboard: examples/pd-baseline.yaml live and replayed in headless Chromium
+# (domain 222): the curated charts it records, a chart of its own for the PD controller.
+if(TETHER_EXAMPLES)
+  add_test(NAME e2e.MonitorAnyGraph
+    COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/monitor_any_graph.cjs)
+  set_tests_properties(e2e.MonitorAnyGraph PROPERTIES
+    RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77
+    ENVIRONMENT "TETHER_BIN=$<TARGET_FILE:tether>;TETHER_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/monitor;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules;DOMAIN=222")
+endif()
 
 # Live-stream fidelity in headless Chromium: the page against /api/range, with a stream that
 # arrives 300 ms late (tether-monitor-feed's synthetic data on the real server and page).

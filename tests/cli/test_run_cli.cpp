@@ -58,6 +58,17 @@ TEST_F(RunCli, UnknownDataWriterProfileIsNamed) {
   expect_rejected({"--set", "dds.periodic_profile=fast"}, "dds.periodic_profile: ");
 }
 
+TEST_F(RunCli, LockstepWithAnUnknownProfileOrWithRestartIsRefused) {
+  expect_rejected({"--lockstep", "--set", "dds.lockstep_profile=nope"}, "dds.lockstep_profile: ");
+  expect_rejected({"--lockstep", "--set", "dds.lockstep_profile=nope"},
+                  "no data_writer profile 'nope'");
+  expect_rejected({"--lockstep", "--restart"},
+                  "--restart: a lockstep run cannot restart a component");
+  // The deployment key is the same switch.
+  expect_rejected({"--restart", "--set", "lockstep=true"},
+                  "--restart: a lockstep run cannot restart a component");
+}
+
 TEST_F(RunCli, MismatchedTopicTypesAreRejected) {
   expect_rejected({"--set", "dds.topics={command: tether/master_state}"},
                   "dds.topics.command: mismatched topic types: dds.topics.master_state is also "

@@ -69,6 +69,14 @@ TEST_F(SoakCli, FaultAfterTheEndOfTheRunIsRejected) {
   expect_rejected(k, {}, "faults[0].at: the fault (31 s to 31 s) ends after the end of the run");
 }
 
+TEST_F(SoakCli, ALockstepDeploymentIsRefused) {
+  const std::string f = (dir_ / "spec.yaml").string();
+  std::ofstream(f) << "deployment: " << TETHER_SOURCE_DIR << "/deployment/soak.yaml\n"
+                   << "duration_s: 30\nset: [\"dds.domain=210\", \"lockstep=true\"]\n"
+                   << "constraints: {}\n";
+  expect_rejected(f, {}, "soak.yaml: lockstep: a soak runs in real time");
+}
+
 TEST_F(SoakCli, FaultOnUnknownComponentIsRejected) {
   const std::string f =
       spec("constraints: {}\nfaults:\n  - {at: 5, kind: kill, component: slav}\n");

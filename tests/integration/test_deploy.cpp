@@ -210,6 +210,31 @@ TEST(Deploy, TwoHostsWithInitialPeers) {
   if (!HasFailure()) fs::remove_all(r.folder.parent_path());
 }
 
+// `lockstep: true` across two hosts (each its own network namespace): each component steps a
+// tick once its inputs for it came over the veth, and the recording is the simulator's byte
+// for byte, as on one host (integration.LockstepRun).
+TEST(Deploy, TwoHostsInLockstepRecordWhatTheSimulatorRecords) {
+  SKIP_WITHOUT_NETNS();
+  Testbed bed(2, false);
+  ASSERT_TRUE(bed.ok());
+  const fs::path dir = temp_dir("lockstep");
+  // No clock: 240 s bounds a 3 s run that takes seconds here (a lost peer fails in 10 s).
+  const Deployed r = deploy("two-hosts.yaml", kTwo, {"duration_s=3", "lockstep=true"}, dir, 240);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(bed.leftovers(), "");
+  test::Tether sim({"sim", source("deployment/two-hosts.yaml"), "--quiet", "--out",
+                    (dir / "sim").string(), "--set", "duration_s=3"});
+  ASSERT_EQ(sim.wait_exit(60), 0) << sim.output();
+  const std::string a = test::read_text((dir / "sim/recording.csv").string());
+  const std::string b = test::read_text((r.folder / "recording.csv").string());
+  ASSERT_GT(a.size(), 100000u) << "the simulator recorded too little";
+  const auto at = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
+  EXPECT_TRUE(at.first == a.end() && at.second == b.end())
+      << "the recordings differ from byte " << (at.first - a.begin()) << " (sim " << a.size()
+      << " bytes, deploy " << b.size() << ")";
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
 // The names in a folder, sorted ("" when it does not exist).
 std::vector<std::string> names_in(const fs::path& dir) {
   std::vector<std::string> out;

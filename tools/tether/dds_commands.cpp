@@ -71,12 +71,24 @@ bool load(const std::string& path, const std::vector<std::string>& overrides,
     if (what.find("'" + d.dds.delayed_profile + "'") != std::string::npos)
       key = "dds.delayed_profile";
     if (what.find("'" + d.dds.event_profile + "'") != std::string::npos) key = "dds.event_profile";
+    if (d.lockstep && what.find("'" + d.dds.lockstep_profile + "'") != std::string::npos)
+      key = "dds.lockstep_profile";
     const int line = d.dds.line_of(key);
     const std::string where = line > 0 ? ":" + std::to_string(line) : line < 0 ? ": --set" : "";
     std::cerr << "error: " << path << where << ": " << key << ": " << what << "\n";
     return false;
   }
   return keystore_ok(path, d, participants ? *participants : dds::instance_names(d));
+}
+
+// A lockstep run cannot restart a component: a new process cannot take up the steps of the
+// one that died. False (and the error said) when both were asked for.
+bool restart_allowed(const std::string& path, const runtime::Deployment& d, bool restart) {
+  if (!d.lockstep || !restart) return true;
+  std::cerr << "error: " << path
+            << ": --restart: a lockstep run cannot restart a component (a new process cannot "
+               "take up the steps of the one that died)\n";
+  return false;
 }
 
 void on_stop(int) {
@@ -99,11 +111,14 @@ Options launcher_options(const Command& o, const std::string& self_exe,
 
 }  // namespace
 
-int run_run(const RunOptions& o, const std::string& self_exe) {
+int run_run(const RunOptions& given, const std::string& self_exe) {
+  RunOptions o = given;
+  if (o.lockstep) o.overrides.push_back("lockstep=true");  // so every process and the folder say so
   runtime::Deployment d;
   std::string resolved;
   std::vector<runtime::RunInput> inputs;
   if (!load(o.deployment, o.overrides, d, &resolved, &inputs)) return 2;
+  if (!restart_allowed(o.deployment, d, o.restart)) return 2;
   auto lo = launcher_options<RunOptions, launch::LaunchOptions>(o, self_exe, resolved);
   lo.inputs = inputs;
   lo.quiet = o.quiet;
@@ -120,6 +135,7 @@ int run_launch(const LaunchHostOptions& o, const std::string& self_exe) {
   std::string resolved;
   const std::vector<std::string> none;  // the host's own keys are checked below
   if (!load(o.deployment, o.overrides, d, &resolved, nullptr, &none)) return 2;
+  if (!restart_allowed(o.deployment, d, o.restart)) return 2;
   const runtime::Host* h = d.topology.find(o.host);
   if (!h) {
     std::string names;
@@ -156,6 +172,7 @@ int run_deploy(const DeployOptions& o, const std::string& self_exe) {
   std::string resolved;
   std::vector<runtime::RunInput> inputs;
   if (!load(o.deployment, o.overrides, d, &resolved, &inputs)) return 2;
+  if (!restart_allowed(o.deployment, d, o.restart)) return 2;
   if (!d.topology.distributed()) {
     std::cerr << "error: " << o.deployment
               << ": deploy needs hosts: (for one machine use `tether run`)\n";

@@ -22,6 +22,7 @@ struct RunOptions {
   std::vector<std::string> overrides;
   bool restart = false;
   bool quiet = false;
+  bool lockstep = false;  // --lockstep: the deployment key lockstep=true
 };
 
 struct ComponentOptions {

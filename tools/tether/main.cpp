@@ -66,6 +66,9 @@ int run(int argc, char** argv) {
   run_cmd->add_flag("--restart", run.restart,
                     "Restart a component that dies instead of failing the run");
   run_cmd->add_flag("--quiet", run.quiet, "Print only the run folder's path on stdout");
+  run_cmd->add_flag("--lockstep", run.lockstep,
+                    "Step every component once its inputs for the tick have come, as `tether "
+                    "sim` does: the same recording, whatever the load (deployment key lockstep)");
 
   tether::cli::LaunchHostOptions lh;
   CLI::App* launch_cmd = app.add_subcommand(

@@ -85,6 +85,11 @@ int run_soak(const SoakOptions& o, const std::string& self_exe) {
     std::cerr << "error: " << spec.deployment << ": " << e.what() << "\n";
     return 2;
   }
+  if (d.lockstep) {
+    std::cerr << "error: " << spec.deployment << ": lockstep: a soak runs in real time (its "
+              << "faults kill and mute processes, which a lockstep run cannot step without)\n";
+    return 2;
+  }
   std::vector<std::string> participants = dds::instance_names(d);
   participants.push_back(dds::kSoakParticipant);  // its live view
   if (o.check.empty() && !keystore_ok(spec.deployment, d, participants)) return 2;

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tether::dds {
@@ -29,6 +30,9 @@ ComponentHost::ComponentHost(const runtime::Deployment& d, const std::string& in
   for (std::size_t i = 0; i < sigs.size(); ++i) {
     if (sigs[i].format == fw::SignalFormat::kExact) table_.exact(2 + i);  // after k and t
   }
+  // A lockstep run's recording is merged from these tables: every value exactly, so that it
+  // is the simulator's to the bit.
+  if (d.lockstep) table_.exact_all();
   connect();
   conditions_.resize(inputs_.size());
   frame_.values().resize(setup_.signals().size());
@@ -44,6 +48,11 @@ std::vector<std::string> ComponentHost::table_columns(const fw::Setup& s,
 }
 
 namespace {
+std::size_t position(const runtime::Graph& g, std::size_t node) {
+  const auto& o = g.order();
+  return static_cast<std::size_t>(std::find(o.begin(), o.end(), node) - o.begin());
+}
+
 // The table's columns explained, in table_columns' order (<name>.meta.json).
 std::vector<runtime::ColumnMeta> table_meta(const fw::Setup& s) {
   std::vector<runtime::ColumnMeta> m = {{"k", "", "the tick"},
@@ -65,10 +74,18 @@ void ComponentHost::connect() {
     in.port = port.get();
     for (const runtime::GraphEdge& e : g.edges()) {
       if (e.in != port.get()) continue;
-      const std::string& profile = e.relay == runtime::GraphEdge::kNone
-                                       ? deployment().dds.periodic_profile
-                                       : deployment().dds.delayed_profile;
+      const bool direct = e.relay == runtime::GraphEdge::kNone;
+      const runtime::DdsSettings& dds = deployment().dds;
+      const std::string& profile = deployment().lockstep ? dds.lockstep_profile
+                                   : direct              ? dds.periodic_profile
+                                                         : dds.delayed_profile;
       in.reader = wire_type(port->type()).reader(ctx(), e.topic, profile, *port);
+      // As the simulator's schedule has it: a producer stepped earlier in the tick (by phase,
+      // then by the deployment's order) is read at the same tick, any other at the next.
+      in.lag = direct && position(g, e.from) > position(g, e.to) ? 1 : 0;
+      in.newest_only = direct;
+      // As the simulator's channel link sizes it: every sample a tick releases arrives.
+      if (!direct && deployment().lockstep) port->reserve(e.capacity);
       in.producer = g.nodes()[e.from].name();
       watch_transit(e.topic, in.reader->transit());
     }
@@ -77,9 +94,18 @@ void ComponentHost::connect() {
   for (const auto& port : setup_.outputs()) {
     const std::string& topic = g.output_topic(index(), port->name());
     if (topic.empty()) continue;  // nobody reads it
-    outputs_.push_back(
-        {port.get(),
-         wire_type(port->type()).writer(ctx(), topic, deployment().dds.periodic_profile)});
+    const runtime::DdsSettings& dds = deployment().dds;
+    const bool lockstep = deployment().lockstep;
+    Output out{port.get(),
+               wire_type(port->type())
+                   .writer(ctx(), topic, lockstep ? dds.lockstep_profile : dds.periodic_profile),
+               1};
+    if (lockstep) {
+      out.readers = static_cast<int>(std::count_if(
+          g.edges().begin(), g.edges().end(),
+          [&](const runtime::GraphEdge& e) { return e.from == index() && e.out == port.get(); }));
+    }
+    outputs_.push_back(std::move(out));
   }
 }
 
@@ -92,7 +118,7 @@ std::string ComponentHost::unmatched() const {
     }
   }
   for (const Output& out_port : outputs_) {
-    if (out_port.writer->matched() == 0) {
+    if (out_port.writer->matched() < out_port.readers) {
       out += (out.empty() ? "" : ", ") + std::string("output ") + out_port.port->name();
     }
   }
@@ -104,7 +130,7 @@ bool ComponentHost::matched() const {
     if (in.reader && in.reader->status().matched == 0) return false;
   }
   for (const Output& out : outputs_) {
-    if (out.writer->matched() == 0) return false;
+    if (out.writer->matched() < out.readers) return false;
   }
   return true;
 }
@@ -161,6 +187,51 @@ void ComponentHost::tick(long k, double t) {
   publish_signals(k, t);
   for (std::size_t i = 0; i < safety_.inputs(); ++i) {
     max_input_age_s_ = std::max(max_input_age_s_, safety_.max_age_seen_s(i));
+  }
+}
+
+bool ComponentHost::lockstep_begin() {
+  component_.initial_outputs();
+  write_outputs(-1, fw::SampleHeader{-1, false, 0.0});
+  return true;
+}
+
+// What the lockstep simulator's step_node does, with the inputs taken from DDS once their
+// producers' ticks came: only the producer's flag says it is safe (health and liveliness are
+// timing, which a lockstep run has none of).
+bool ComponentHost::lockstep_tick(long k, double t) {
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    Input& in = inputs_[i];
+    in.port->begin_tick(t);
+    conditions_[i] = {};
+    if (!in.reader) continue;
+    if (!in.reader->take_through(k - in.lag, in.newest_only, kLockstepWait_s)) {
+      log().error("lockstep: tick {} of {} (input {}) did not come within {:.0f} s", k - in.lag,
+                  in.producer, in.port->name(), kLockstepWait_s);
+      return false;
+    }
+    conditions_[i].producer_safe = in.port->has_data() && in.port->newest_header().safe;
+  }
+  const bool last = k >= ticks();
+  const bool safe = safety_.update(t, conditions_.data(), diverged_ ? kDiverged : nullptr, last);
+  component_.step(fw::Tick{k, t, safe, safety_.safe_for_s(t), last});
+  record(k, t);
+  write_outputs(k, fw::SampleHeader{k, safe, t});
+  check_divergence(t);
+  publish_signals(k, t);
+  return true;
+}
+
+// Every output ends the tick: with its sample when the component wrote one, else a marker.
+void ComponentHost::write_outputs(long k, const fw::SampleHeader& h) {
+  for (Output& out : outputs_) {
+    if (out.port->written()) {
+      out.writer->write_end_of_tick(*out.port, h);
+      count_out();
+    } else {
+      out.writer->write_marker(k);
+    }
+    out.port->taken();
   }
 }
 

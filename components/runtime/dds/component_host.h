@@ -31,10 +31,19 @@ class ComponentHost final : public ParticipantApp {
     std::uint64_t missed_seen = 0;
     bool lost = false;
     bool late = false;
+    // `run --lockstep`: the producer's tick this one needs (k - lag: 0 when it steps earlier
+    // in the tick or its samples come through a relay, 1 otherwise), all its samples or the
+    // newest.
+    long lag = 0;
+    bool newest_only = true;
   };
   struct Output {
     fw::OutputPort* port = nullptr;
     std::unique_ptr<WireWriter> writer;
+    // Readers it must have matched before the run starts: one in real time (a sample lost
+    // before a late match is superseded anyway); in lockstep every consumer of the wiring,
+    // since a reliable, volatile writer never sends what it wrote before a reader matched.
+    int readers = 1;
   };
   using SignalWriter = Writer<tether_msgs::SignalFrame, tether_msgs::SignalFramePubSubType>;
 
@@ -43,6 +52,8 @@ class ComponentHost final : public ParticipantApp {
   std::string unmatched() const override;
   void tick(long k, double t) override;
   void on_join(long k) override;
+  bool lockstep_begin() override;
+  bool lockstep_tick(long k, double t) override;
   void finish(const std::string& csv, nlohmann::ordered_json& stats) override;
 
   void connect();
@@ -50,6 +61,7 @@ class ComponentHost final : public ParticipantApp {
   void check_divergence(double t);
   void publish_signals(long k, double t);
   void record(long k, double t);
+  void write_outputs(long k, const fw::SampleHeader& h);
   static std::vector<std::string> table_columns(const fw::Setup& s, const std::vector<Input>& in);
 
   fw::Component& component_;

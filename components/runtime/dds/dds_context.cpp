@@ -44,7 +44,9 @@ void check_profiles(const DdsProfiles& p) {
       xml::XMLP_ret::XML_OK) {
     throw DdsError(p.qos_file + ": no such participant profile '" + p.participant_profile + "'");
   }
-  for (const std::string& name : {p.periodic_profile, p.delayed_profile, p.event_profile}) {
+  for (const std::string& name :
+       {p.periodic_profile, p.delayed_profile, p.event_profile, p.lockstep_profile}) {
+    if (name.empty()) continue;
     eprosima::fastrtps::PublisherAttributes w;
     eprosima::fastrtps::SubscriberAttributes r;
     if (xml::XMLProfileManager::fillPublisherAttributes(name, w, false) != xml::XMLP_ret::XML_OK) {

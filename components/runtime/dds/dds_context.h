@@ -30,6 +30,7 @@ struct DdsProfiles {
   std::string periodic_profile;     // data writer/reader profile of the 1 kHz topics
   std::string delayed_profile;      // data writer/reader profile of the relay's delayed copies
   std::string event_profile;        // data writer/reader profile of events and health
+  std::string lockstep_profile;     // `run --lockstep`: of every port's topic (empty: not one)
   int domain = 0;
   std::string interface_address;  // bind UDP to this interface (empty: as the profile says)
   // Across hosts (a deployment with hosts:); on one machine the profile decides alone.

@@ -192,6 +192,19 @@ class Reader {
     }
     return n;
   }
+  // Takes one queued sample, calling f on it; false when none was queued.
+  template <class F>
+  bool take_one(F&& f) {
+    fdds::SampleInfo info;
+    while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      transit_.add(info);
+      ++received_;
+      f(scratch_);
+      return true;
+    }
+    return false;
+  }
   const T& latest() const { return latest_; }
   bool has_data() const { return has_; }
   // Blocks until a sample is waiting to be taken, at most `seconds`; false on timeout.

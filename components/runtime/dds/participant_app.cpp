@@ -1,5 +1,7 @@
 #include "runtime/dds/participant_app.h"
 
+#include <algorithm>
+
 #include <pthread.h>
 #include <sched.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -14,6 +16,7 @@
 
 #include "runtime/dds/security_access.h"
 #include "runtime/dds/table.h"
+#include "runtime/dds/wire.h"
 #include "runtime/launch/protocol.h"
 
 namespace tether::dds {
@@ -27,6 +30,7 @@ DdsProfiles profiles_of(const runtime::Deployment& d, const std::string& instanc
   p.periodic_profile = d.dds.periodic_profile;
   p.delayed_profile = d.dds.delayed_profile;
   p.event_profile = d.dds.event_profile;
+  if (d.lockstep) p.lockstep_profile = d.dds.lockstep_profile;
   p.domain = d.dds.domain;
   p.interface_address = d.dds.interface_address;
   if (!instance.empty()) p.properties = security_properties(d, instance);
@@ -109,6 +113,23 @@ ParticipantApp::ParticipantApp(const runtime::Deployment& d, const std::string& 
   ctx_ = std::make_unique<DdsContext>(profiles_of(d, name_), "tether/" + name_);
   health_ = std::make_unique<HealthWriter>(*ctx_, d.dds.topic("health"), d.dds.event_profile);
   health_msg_.name(name_);
+  if (d.lockstep) find_consumers();
+}
+
+// Lockstep pacing (keep_pace): who reads what this instance writes, and their health.
+void ParticipantApp::find_consumers() {
+  for (const runtime::GraphEdge& e : graph_.edges()) {
+    constexpr std::size_t kNone = runtime::GraphEdge::kNone;
+    std::size_t reader = kNone;
+    if (e.from == index_) reader = e.relay != kNone ? e.relay : e.to;  // through a relay: it
+    if (e.relay == index_) reader = e.to;                              // a relay's channel
+    if (reader == kNone) continue;
+    const std::string& who = graph_.nodes()[reader].name();
+    const bool known = std::any_of(consumers_.begin(), consumers_.end(),
+                                   [&who](const auto& c) { return c.first == who; });
+    if (!known) consumers_.emplace_back(who, -1.0);
+  }
+  pace_ = std::make_unique<HealthReader>(*ctx_, d_.dds.topic("health"), d_.dds.event_profile);
 }
 
 long ParticipantApp::ticks() const {
@@ -168,7 +189,61 @@ bool ParticipantApp::discover() {
   return true;
 }
 
+namespace {
+// How far ahead of its slowest consumer a lockstep process may run, in ticks: a source (the
+// operator, the wall) would otherwise race through the run and fill its readers' histories
+// (4096 samples, qos/tether.xml), after which reliable repair paces every sample at the
+// heartbeat. Well inside that history, and ten health messages deep.
+constexpr long kLockstepAhead = 1000;
+}  // namespace
+
+// Waits (bounded) until every consumer said in its health that it reached tick
+// k - kLockstepAhead. Pacing only: what a step computes does not depend on it.
+bool ParticipantApp::keep_pace(long k) {
+  if (consumers_.empty() || k <= kLockstepAhead) return true;
+  const double want = static_cast<double>(k - kLockstepAhead) * d_.period_s;
+  const std::int64_t give_up = monotonic_ns() + static_cast<std::int64_t>(kLockstepWait_s * 1e9);
+  for (;;) {
+    pace_->take_each([this](const tether_msgs::ComponentHealth& h) {
+      for (auto& [name, t] : consumers_) {
+        if (h.name() == name) t = std::max(t, h.stamp());
+      }
+    });
+    bool behind = false;
+    for (const auto& [name, t] : consumers_) behind = behind || t < want;
+    if (!behind) return true;
+    const std::int64_t left = give_up - monotonic_ns();
+    if (left <= 0 || !pace_->wait_for_data(static_cast<double>(left) * 1e-9)) {
+      log_->error("lockstep: a consumer did not reach t = {:.3f} s within {:.0f} s", want,
+                  kLockstepWait_s);
+      return false;
+    }
+  }
+}
+
+// No clock: tick k runs as soon as its inputs came, so the run records what `tether sim`
+// records whatever the machine's load. Health still goes out every 100 ticks.
+void ParticipantApp::loop_lockstep() {
+  const long n = ticks();
+  const long health_every = std::max<long>(1, static_cast<long>(0.1 / d_.period_s));
+  long k = 0;
+  bool ok = lockstep_begin();
+  for (; ok && k <= n && !stop_.load(); ++k) {
+    const double t = static_cast<double>(k) * d_.period_s;
+    ok = (k % health_every != 0 || keep_pace(k)) && lockstep_tick(k, t);
+    if (ok && k % health_every == 0) publish_health(HealthState::kRunning, t);
+  }
+  if (!ok)
+    say(launch::protocol::failed("lockstep: an input's tick " + std::to_string(k - 1) +
+                                 " never came (see the log)"));
+  last_k_ = k;
+}
+
 void ParticipantApp::loop() {
+  if (d_.lockstep) {
+    loop_lockstep();
+    return;
+  }
   set_minimal_timer_slack();
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_s() * 1e9));
   PeriodicLoop loop(

@@ -92,6 +92,11 @@ class ParticipantApp {
   virtual void tick(long k, double t) = 0;
   // Before the first tick of a process that joins a running run at tick k > 0 (a restart).
   virtual void on_join(long /*k*/) {}
+  // `run --lockstep` (deployment key lockstep): before tick 0, what the lockstep simulator's
+  // initial_outputs() does; then each tick once the inputs it needs have come, in the
+  // simulator's order. False: a peer never sent them (the run is given up, named).
+  virtual bool lockstep_begin() = 0;
+  virtual bool lockstep_tick(long k, double t) = 0;
   // After the loop: write <run_dir>/<name>.csv; add the instance's own stats to `stats`.
   virtual void finish(const std::string& csv_path, nlohmann::ordered_json& stats) = 0;
 
@@ -110,6 +115,9 @@ class ParticipantApp {
   bool wait_for_start(std::int64_t& epoch_ns);
   bool discover();
   void loop();
+  void loop_lockstep();
+  bool keep_pace(long k);
+  void find_consumers();
   void write_stats(long k);
 
   static std::atomic<bool> stop_;
@@ -131,6 +139,10 @@ class ParticipantApp {
   std::vector<std::pair<std::string, const TransitStats*>> transits_;
   std::int64_t epoch_ns_ = 0;
   long last_k_ = 0;
+  // Lockstep: the instances that read what this one writes (a relay for what goes through
+  // one), and the newest tick time each said in its health.
+  std::unique_ptr<HealthReader> pace_;
+  std::vector<std::pair<std::string, double>> consumers_;
 };
 
 // The application object of one instance: a relay host for a relay, a component host for

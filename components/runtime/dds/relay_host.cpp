@@ -25,14 +25,19 @@ RelayHost::RelayHost(const runtime::Deployment& d, const std::string& instance,
       stamps_out_(ctx(), stamps_topic(*d.find(instance)), d.dds.periodic_profile),
       table_(relay_columns(*node().setup),
              static_cast<long>(std::llround(d.duration_s / d.period_s)), first_row()) {
+  if (d.lockstep) table_.exact_all();  // merged into the recording: exactly (component_host)
   const runtime::Graph& g = graph();
   for (const runtime::GraphEdge& e : g.edges()) {
     if (e.relay != index()) continue;
     Channel c;
     const std::string& in_topic = g.output_topic(e.from, e.spec->from.port);
+    const std::string& in_profile = d.lockstep ? d.dds.lockstep_profile : d.dds.periodic_profile;
+    const std::string& out_profile = d.lockstep ? d.dds.lockstep_profile : d.dds.delayed_profile;
     c.wire = wire_type(e.out->type())
-                 .channel(ctx(), in_topic, d.dds.periodic_profile, e.topic, d.dds.delayed_profile,
+                 .channel(ctx(), in_topic, in_profile, e.topic, out_profile,
                           host_.channel(e.channel), settings_.capacity);
+    c.producer = e.from;
+    c.consumer = e.to;
     c.clock.period_s = d.period_s;
     c.clock.producer_phase = g.nodes()[e.from].phase;
     c.consumer_phase = g.nodes()[e.to].phase;
@@ -86,15 +91,52 @@ void RelayHost::tick(long k, double now) {
   }
   const long per_tick = std::max<long>(1, std::lround(Ts / period_s()));
   if (k % per_tick != 0) return;
-  const long control_tick = k / per_tick;  // whole control periods: the table's row
-  node().component->step(fw::Tick{control_tick, now, false, 0.0, false});
+  step_and_record(k / per_tick, now, false);  // whole control periods: the table's row
+}
+
+void RelayHost::step_and_record(long control_tick, double t, bool last) {
+  node().component->step(fw::Tick{control_tick, t, false, 0.0, last});
   if (double* r = table_.row(control_tick)) {
     std::size_t i = 0;
     r[i++] = static_cast<double>(control_tick);
-    r[i++] = now;
+    r[i++] = t;
     for (const auto& sig : node().setup->signals()) r[i++] = *sig.value;
     table_.commit(control_tick);
   }
+}
+
+// The producers' initial outputs enter their channels, as the simulator's links take them.
+bool RelayHost::lockstep_begin() {
+  for (Channel& c : channels_) {
+    if (!c.wire->enter_through(-1, deployment().period_s, kLockstepWait_s)) {
+      log().error("lockstep: the initial outputs of {} did not come within {:.0f} s",
+                  graph().nodes()[c.producer].name(), kLockstepWait_s);
+      return false;
+    }
+  }
+  return true;
+}
+
+// The simulator's tick, for the part of it that is this relay's: in the schedule's order,
+// each channel's due samples go to its consumer before the consumer steps, the relay's own
+// step where it is scheduled, and each producer's samples enter once the producer stepped.
+bool RelayHost::lockstep_tick(long k, double t) {
+  const double Ts = deployment().period_s;
+  for (const std::size_t n : graph().order()) {
+    for (Channel& c : channels_) {
+      if (c.consumer == n) count_out(c.wire->release_due(k, t));
+    }
+    if (n == index()) step_and_record(k, t, k >= ticks());
+    for (Channel& c : channels_) {
+      if (c.producer != n) continue;
+      if (!c.wire->enter_through(k, Ts, kLockstepWait_s)) {
+        log().error("lockstep: tick {} of {} did not come within {:.0f} s", k,
+                    graph().nodes()[n].name(), kLockstepWait_s);
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 namespace {

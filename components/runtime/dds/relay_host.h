@@ -27,15 +27,23 @@ class RelayHost final : public ParticipantApp {
     IngressClock clock;
     double consumer_phase = 0.0;
     std::uint16_t index = 0;
+    std::size_t producer = 0;  // graph nodes, for the lockstep order
+    std::size_t consumer = 0;
   };
   using StampWriter = Writer<tether_msgs::RelayStamp, tether_msgs::RelayStampPubSubType>;
 
-  double period_s() const override { return 1.0 / settings_.rate_hz; }
+  // Its own faster loop in real time; in lockstep, once per control tick as the simulator.
+  double period_s() const override {
+    return deployment().lockstep ? deployment().period_s : 1.0 / settings_.rate_hz;
+  }
   // A quarter period after the devices and before the controller: each sample has reached
   // the relay by the relay tick that must forward it.
   double phase() const override { return node().phase; }
   bool matched() const override;
   void tick(long k, double t) override;
+  bool lockstep_begin() override;
+  bool lockstep_tick(long k, double t) override;
+  void step_and_record(long control_tick, double t, bool last);
   void finish(const std::string& csv, nlohmann::ordered_json& stats) override;
   // The release horizon for a consumer ticking at `phase`: its next tick.
   double horizon(double now, double phase) const;

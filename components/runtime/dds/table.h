@@ -86,6 +86,7 @@ class Table {
   void exact(std::size_t c) {
     if (c < exact_.size()) exact_[c] = 1;
   }
+  void exact_all() { std::fill(exact_.begin(), exact_.end(), 1); }
   bool write_csv(const std::string& path) const {
     std::FILE* f = std::fopen(path.c_str(), "w");
     if (!f) return false;

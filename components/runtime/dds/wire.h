@@ -17,7 +17,14 @@ namespace tether::dds {
 
 // Header flags on the wire.
 constexpr std::uint8_t kFlagSafe = 1;
+// `run --lockstep`: the producer's last message of its tick (header.tick), and a message that
+// only says so (no sample in it). Readers stop at it: what follows belongs to later ticks.
 constexpr std::uint8_t kFlagEndOfTick = 2;
+constexpr std::uint8_t kFlagNoSample = 4;
+
+// How long a lockstep step waits for a peer's tick before it gives the run up: far longer
+// than any tick takes (milliseconds), short enough that a dead peer ends the run soon.
+constexpr double kLockstepWait_s = 10.0;
 
 // One input of the hosted component, fed by a topic.
 class WireReader {
@@ -28,6 +35,10 @@ class WireReader {
   virtual const ReaderStatus& status() const = 0;
   virtual const TransitStats& transit() const = 0;
   virtual bool wait_for_data(double seconds) = 0;
+  // `run --lockstep`: takes messages up to the producer's end of tick `tick` (the rest stays
+  // queued) and delivers their samples: every one in order, or only the newest (a direct
+  // connection, as the lockstep simulator delivers it). False after `seconds` without it.
+  virtual bool take_through(long tick, bool newest_only, double seconds) = 0;
 };
 
 // One output of the hosted component, written to its topic.
@@ -36,6 +47,9 @@ class WireWriter {
   virtual ~WireWriter() = default;
   virtual void write(const fw::OutputPort& out, const fw::SampleHeader& h) = 0;
   virtual int matched() const = 0;
+  // `run --lockstep`: the sample as the producer's end of its tick, or only that end.
+  virtual void write_end_of_tick(const fw::OutputPort& out, const fw::SampleHeader& h) = 0;
+  virtual void write_marker(long tick) = 0;
 };
 
 // When a sample entered the network: its producer's tick time plus the producer's phase,
@@ -70,6 +84,12 @@ class WireChannel {
   virtual std::uint64_t forwarded() const = 0;
   virtual std::uint64_t entered() const = 0;  // samples taken in, before the faults
   virtual std::uint64_t missed() const = 0;   // producer ticks skipped between them
+  // `run --lockstep`: takes the producer's messages up to its end of tick `tick` into the
+  // queue, each entering at its tick's time (the lockstep simulator's ingress); false after
+  // `seconds` without it. Then releases everything due by `t` to the consumer, in egress
+  // order, and ends the consumer's tick `tick` (a marker when nothing was due).
+  virtual bool enter_through(long tick, double period_s, double seconds) = 0;
+  virtual std::size_t release_due(long tick, double t) = 0;
 };
 
 struct WireType {

@@ -4,6 +4,8 @@
 // (the header is handled here). Registered before main(), like component kinds.
 #pragma once
 
+#include <time.h>
+
 #include "runtime/dds/wire.h"
 
 namespace tether::dds {
@@ -24,6 +26,35 @@ fw::SampleHeader get_header(const Idl& m) {
   return h;
 }
 
+// Takes one queued message of a lockstep stream and hands it to `on_sample` unless it is a
+// marker; returns false when none was queued. `through` becomes its tick at its end of tick.
+template <class Idl, class PubSub, class F>
+bool take_lockstep_one(Reader<Idl, PubSub>& r, long& through, F&& on_sample) {
+  return r.take_one([&](const Idl& m) {
+    const std::uint8_t flags = m.header().flags();
+    if ((flags & kFlagNoSample) == 0) on_sample(m);
+    if ((flags & kFlagEndOfTick) != 0) through = static_cast<long>(m.header().tick());
+  });
+}
+
+// Until `through` reaches `tick`: takes (take() returns false when nothing was queued) and
+// waits for more, at most `seconds` in all.
+template <class Take, class Wait>
+bool lockstep_until(const long& through, long tick, double seconds, Take&& take, Wait&& wait) {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  const double give_up =
+      static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec) + seconds;
+  while (through < tick) {
+    if (take()) continue;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    const double left =
+        give_up - (static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec));
+    if (left <= 0 || !wait(left)) return false;
+  }
+  return true;
+}
+
 template <class T, class Idl, class PubSub>
 class TypedReader final : public WireReader {
  public:
@@ -39,11 +70,29 @@ class TypedReader final : public WireReader {
   const ReaderStatus& status() const override { return reader_.status(); }
   const TransitStats& transit() const override { return reader_.transit(); }
   bool wait_for_data(double s) override { return reader_.wait_for_data(s); }
+  bool take_through(long tick, bool newest_only, double seconds) override {
+    bool held = false;
+    const bool ok = lockstep_until(
+        through_, tick, seconds,
+        [&] {
+          return take_lockstep_one(reader_, through_, [&](const Idl& m) {
+            from_wire(m, scratch_);
+            held_header_ = get_header(m);
+            held = true;
+            if (!newest_only) in_.deliver(scratch_, held_header_);
+          });
+        },
+        [&](double left) { return reader_.wait_for_data(left); });
+    if (ok && newest_only && held) in_.deliver(scratch_, held_header_);
+    return ok;
+  }
 
  private:
   Reader<Idl, PubSub> reader_;
   fw::In<T>& in_;
   T scratch_{};
+  fw::SampleHeader held_header_;
+  long through_ = -2;  // the producer's initial outputs are its tick -1
 };
 
 template <class T, class Idl, class PubSub>
@@ -57,6 +106,17 @@ class TypedWriter final : public WireWriter {
     writer_.write(msg_);
   }
   int matched() const override { return writer_.matched(); }
+  void write_end_of_tick(const fw::OutputPort& out, const fw::SampleHeader& h) override {
+    to_wire(static_cast<const fw::Out<T>&>(out).value(), msg_);
+    put_header(h, kFlagEndOfTick, msg_);
+    writer_.write(msg_);
+  }
+  void write_marker(long tick) override {
+    fw::SampleHeader h;
+    h.tick = tick;
+    put_header(h, kFlagEndOfTick | kFlagNoSample, msg_);
+    writer_.write(msg_);
+  }
 
  private:
   Writer<Idl, PubSub> writer_;
@@ -101,8 +161,38 @@ class TypedChannel final : public WireChannel {
   std::uint64_t forwarded() const override { return queue_.forwarded(); }
   std::uint64_t entered() const override { return queue_.entered(); }
   std::uint64_t missed() const override { return queue_.missed(); }
+  bool enter_through(long tick, double period_s, double seconds) override {
+    return lockstep_until(
+        through_, tick, seconds,
+        [&] {
+          return take_lockstep_one(reader_, through_, [&](const Idl& m) {
+            from_wire(m, scratch_);
+            const fw::SampleHeader h = get_header(m);
+            // As the simulator's link takes it: at the producer's tick time (its initial
+            // outputs at 0).
+            const double t = h.tick < 0 ? 0.0 : static_cast<double>(h.tick) * period_s;
+            queue_.enter(channel_, scratch_, h, t);
+          });
+        },
+        [&](double left) { return reader_.wait_for_data(left); });
+  }
+  std::size_t release_due(long tick, double t) override {
+    const std::size_t n = queue_.release(t, [this](const auto& held) {
+      to_wire(held.sample, msg_);
+      fw::SampleHeader h = held.header;
+      h.arrival = held.egress;
+      put_header(h, 0, msg_);
+      writer_.write(msg_);
+    });
+    fw::SampleHeader end;
+    end.tick = tick;
+    put_header(end, kFlagEndOfTick | kFlagNoSample, msg_);
+    writer_.write(msg_);
+    return n;
+  }
 
  private:
+  long through_ = -2;
   Reader<Idl, PubSub> reader_;
   Writer<Idl, PubSub> writer_;
   fw::DelayChannel& channel_;

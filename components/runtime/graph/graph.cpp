@@ -178,6 +178,7 @@ void Graph::add_channels() {
       fail_at(d_, e.spec->line, e.spec->key + ".via",
               "relay '" + e.spec->via + "' was not given this channel (a loader bug)");
     }
+    e.capacity = host->settings().capacity;
   }
 }
 

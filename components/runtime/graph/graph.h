@@ -42,6 +42,7 @@ struct GraphEdge {
   fw::InputPort* in = nullptr;
   std::size_t relay = kNone;    // via this relay node's channel
   std::size_t channel = kNone;  // index within that relay
+  std::size_t capacity = 0;     // the samples that relay's channel holds
   bool same_tick = false;       // producer's phase before the consumer's
   std::string topic;            // the DDS topic the consumer reads
 };

@@ -62,7 +62,11 @@ int run_distributed(const runtime::Deployment& d, const LaunchOptions& o);
 // its table, which grows with the run (an hour's controller CSV is 0.9 GB of text, written
 // by six processes at once on two cores). 15 s, plus 10 s per million ticks.
 inline double finish_allowance_s(const runtime::Deployment& d) {
-  return 15.0 + 10.0 * (d.duration_s / d.period_s) * 1e-6;
+  // A lockstep run has no clock: it may take longer than its duration. Each of its steps
+  // gives up after 10 s without its inputs, so this only bounds a run that crawls: at up to
+  // 5 ms a tick (about a hundred times its usual pace on this machine).
+  const double crawl = d.lockstep ? 5e-3 * (d.duration_s / d.period_s) : 0.0;
+  return 15.0 + crawl + 10.0 * (d.duration_s / d.period_s) * 1e-6;
 }
 
 }  // namespace tether::launch
