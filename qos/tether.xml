@@ -205,8 +205,10 @@
       </qos>
     </data_reader>
     <!-- `tether run --lockstep`: every port's topic. Nothing may be lost or superseded (a step
-         waits for its inputs' ticks), so reliable and keep-all; the writer blocks when 256
-         samples are unacknowledged (flow control, not loss). No deadline and no liveliness
+         waits for its inputs' ticks), so reliable and keep-all. A process runs at most 1100
+         ticks ahead of its consumers (runtime/dds/participant_app.cpp): the writer holds 4096
+         unacknowledged samples and a reader 8192 untaken ones, so neither fills (a full
+         writer refuses the sample, and the run then fails naming it). No deadline and no liveliness
          lease: a lockstep run has no period; a dead peer is seen by the step that waits for it
          (10 s). Heartbeats every 10 ms and no NACK delays, so a datagram lost on loopback is
          repaired in milliseconds instead of Fast DDS's default 3 s heartbeat. -->
@@ -214,9 +216,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>256</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -237,9 +239,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>4096</max_samples>
+          <max_samples>8192</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>4096</max_samples_per_instance>
+          <max_samples_per_instance>8192</max_samples_per_instance>
           <allocated_samples>256</allocated_samples>
         </resourceLimitsQos>
       </topic>

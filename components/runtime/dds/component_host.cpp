@@ -192,8 +192,7 @@ void ComponentHost::tick(long k, double t) {
 
 bool ComponentHost::lockstep_begin() {
   component_.initial_outputs();
-  write_outputs(-1, fw::SampleHeader{-1, false, 0.0});
-  return true;
+  return write_outputs(-1, fw::SampleHeader{-1, false, 0.0});
 }
 
 // What the lockstep simulator's step_node does, with the inputs taken from DDS once their
@@ -206,8 +205,13 @@ bool ComponentHost::lockstep_tick(long k, double t) {
     conditions_[i] = {};
     if (!in.reader) continue;
     if (!in.reader->take_through(k - in.lag, in.newest_only, kLockstepWait_s)) {
-      log().error("lockstep: tick {} of {} (input {}) did not come within {:.0f} s", k - in.lag,
-                  in.producer, in.port->name(), kLockstepWait_s);
+      if (in.reader->lost_after() != -2) {
+        log().error("lockstep: a message of {} (input {}) after its tick {} was lost", in.producer,
+                    in.port->name(), in.reader->lost_after());
+      } else {
+        log().error("lockstep: tick {} of {} (input {}) did not come within {:.0f} s", k - in.lag,
+                    in.producer, in.port->name(), kLockstepWait_s);
+      }
       return false;
     }
     conditions_[i].producer_safe = in.port->has_data() && in.port->newest_header().safe;
@@ -216,23 +220,26 @@ bool ComponentHost::lockstep_tick(long k, double t) {
   const bool safe = safety_.update(t, conditions_.data(), diverged_ ? kDiverged : nullptr, last);
   component_.step(fw::Tick{k, t, safe, safety_.safe_for_s(t), last});
   record(k, t);
-  write_outputs(k, fw::SampleHeader{k, safe, t});
+  if (!write_outputs(k, fw::SampleHeader{k, safe, t})) return false;
   check_divergence(t);
   publish_signals(k, t);
   return true;
 }
 
 // Every output ends the tick: with its sample when the component wrote one, else a marker.
-void ComponentHost::write_outputs(long k, const fw::SampleHeader& h) {
+// False when Fast DDS refused one (named in the log).
+bool ComponentHost::write_outputs(long k, const fw::SampleHeader& h) {
+  bool ok = true;
   for (Output& out : outputs_) {
-    if (out.port->written()) {
-      out.writer->write_end_of_tick(*out.port, h);
-      count_out();
-    } else {
-      out.writer->write_marker(k);
-    }
+    const bool sample = out.port->written();
+    const bool sent =
+        sample ? out.writer->write_end_of_tick(*out.port, h) : out.writer->write_marker(k);
+    if (sample && sent) count_out();
+    if (!sent) log().error("lockstep: Fast DDS refused output {} at tick {}", out.port->name(), k);
+    ok = ok && sent;
     out.port->taken();
   }
+  return ok;
 }
 
 void ComponentHost::check_divergence(double t) {

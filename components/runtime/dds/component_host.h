@@ -61,7 +61,7 @@ class ComponentHost final : public ParticipantApp {
   void check_divergence(double t);
   void publish_signals(long k, double t);
   void record(long k, double t);
-  void write_outputs(long k, const fw::SampleHeader& h);
+  bool write_outputs(long k, const fw::SampleHeader& h);
   static std::vector<std::string> table_columns(const fw::Setup& s, const std::vector<Input>& in);
 
   fw::Component& component_;

@@ -124,14 +124,22 @@ bool RelayHost::lockstep_tick(long k, double t) {
   const double Ts = deployment().period_s;
   for (const std::size_t n : graph().order()) {
     for (Channel& c : channels_) {
-      if (c.consumer == n) count_out(c.wire->release_due(k, t));
+      if (c.consumer != n) continue;
+      count_out(c.wire->release_due(k, t));
+      if (c.wire->write_failed()) {
+        log().error("lockstep: Fast DDS refused a sample of {} at tick {}",
+                    host_.channel(c.index).name(), k);
+        return false;
+      }
     }
     if (n == index()) step_and_record(k, t, k >= ticks());
     for (Channel& c : channels_) {
       if (c.producer != n) continue;
       if (!c.wire->enter_through(k, Ts, kLockstepWait_s)) {
-        log().error("lockstep: tick {} of {} did not come within {:.0f} s", k,
-                    graph().nodes()[n].name(), kLockstepWait_s);
+        log().error("lockstep: tick {} of {} {}", k, graph().nodes()[n].name(),
+                    c.wire->lost_after() != -2 ? "is past a lost message (after tick " +
+                                                     std::to_string(c.wire->lost_after()) + ")"
+                                               : "did not come within 10 s");
         return false;
       }
     }

@@ -39,6 +39,8 @@ class WireReader {
   // queued) and delivers their samples: every one in order, or only the newest (a direct
   // connection, as the lockstep simulator delivers it). False after `seconds` without it.
   virtual bool take_through(long tick, bool newest_only, double seconds) = 0;
+  // After which tick of the producer a message never came (-2: none lost).
+  virtual long lost_after() const = 0;
 };
 
 // One output of the hosted component, written to its topic.
@@ -47,9 +49,10 @@ class WireWriter {
   virtual ~WireWriter() = default;
   virtual void write(const fw::OutputPort& out, const fw::SampleHeader& h) = 0;
   virtual int matched() const = 0;
-  // `run --lockstep`: the sample as the producer's end of its tick, or only that end.
-  virtual void write_end_of_tick(const fw::OutputPort& out, const fw::SampleHeader& h) = 0;
-  virtual void write_marker(long tick) = 0;
+  // `run --lockstep`: the sample as the producer's end of its tick, or only that end. False:
+  // Fast DDS refused it (a lockstep run cannot go on without it).
+  virtual bool write_end_of_tick(const fw::OutputPort& out, const fw::SampleHeader& h) = 0;
+  virtual bool write_marker(long tick) = 0;
 };
 
 // When a sample entered the network: its producer's tick time plus the producer's phase,
@@ -90,6 +93,8 @@ class WireChannel {
   // order, and ends the consumer's tick `tick` (a marker when nothing was due).
   virtual bool enter_through(long tick, double period_s, double seconds) = 0;
   virtual std::size_t release_due(long tick, double t) = 0;
+  virtual long lost_after() const = 0;    // as WireReader's
+  virtual bool write_failed() const = 0;  // a release_due that Fast DDS refused to send
 };
 
 struct WireType {

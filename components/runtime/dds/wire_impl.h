@@ -28,25 +28,35 @@ fw::SampleHeader get_header(const Idl& m) {
 
 // Takes one queued message of a lockstep stream and hands it to `on_sample` unless it is a
 // marker; returns false when none was queued. `through` becomes its tick at its end of tick.
+// Every producer ends every tick, so ends come one tick apart: one that skips a tick means a
+// message was lost, and `lost` says after which tick (a lockstep run then cannot go on).
+constexpr long kNoTickYet = -2;
 template <class Idl, class PubSub, class F>
-bool take_lockstep_one(Reader<Idl, PubSub>& r, long& through, F&& on_sample) {
+bool take_lockstep_one(Reader<Idl, PubSub>& r, long& through, long& lost, F&& on_sample) {
   return r.take_one([&](const Idl& m) {
     const std::uint8_t flags = m.header().flags();
     if ((flags & kFlagNoSample) == 0) on_sample(m);
-    if ((flags & kFlagEndOfTick) != 0) through = static_cast<long>(m.header().tick());
+    if ((flags & kFlagEndOfTick) == 0) return;
+    const long tick = static_cast<long>(m.header().tick());
+    if (through != kNoTickYet && tick != through + 1 && lost == kNoTickYet) lost = through;
+    through = tick;
   });
 }
 
 // Until `through` reaches `tick`: takes (take() returns false when nothing was queued) and
 // waits for more, at most `seconds` in all.
 template <class Take, class Wait>
-bool lockstep_until(const long& through, long tick, double seconds, Take&& take, Wait&& wait) {
+bool lockstep_until(const long& through, const long& lost, long tick, double seconds, Take&& take,
+                    Wait&& wait) {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   const double give_up =
       static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec) + seconds;
   while (through < tick) {
-    if (take()) continue;
+    if (take()) {
+      if (lost != kNoTickYet) return false;
+      continue;
+    }
     clock_gettime(CLOCK_MONOTONIC, &ts);
     const double left =
         give_up - (static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec));
@@ -70,12 +80,13 @@ class TypedReader final : public WireReader {
   const ReaderStatus& status() const override { return reader_.status(); }
   const TransitStats& transit() const override { return reader_.transit(); }
   bool wait_for_data(double s) override { return reader_.wait_for_data(s); }
+  long lost_after() const override { return lost_; }
   bool take_through(long tick, bool newest_only, double seconds) override {
     bool held = false;
     const bool ok = lockstep_until(
-        through_, tick, seconds,
+        through_, lost_, tick, seconds,
         [&] {
-          return take_lockstep_one(reader_, through_, [&](const Idl& m) {
+          return take_lockstep_one(reader_, through_, lost_, [&](const Idl& m) {
             from_wire(m, scratch_);
             held_header_ = get_header(m);
             held = true;
@@ -92,7 +103,8 @@ class TypedReader final : public WireReader {
   fw::In<T>& in_;
   T scratch_{};
   fw::SampleHeader held_header_;
-  long through_ = -2;  // the producer's initial outputs are its tick -1
+  long through_ = kNoTickYet;  // the producer's initial outputs are its tick -1
+  long lost_ = kNoTickYet;
 };
 
 template <class T, class Idl, class PubSub>
@@ -106,16 +118,16 @@ class TypedWriter final : public WireWriter {
     writer_.write(msg_);
   }
   int matched() const override { return writer_.matched(); }
-  void write_end_of_tick(const fw::OutputPort& out, const fw::SampleHeader& h) override {
+  bool write_end_of_tick(const fw::OutputPort& out, const fw::SampleHeader& h) override {
     to_wire(static_cast<const fw::Out<T>&>(out).value(), msg_);
     put_header(h, kFlagEndOfTick, msg_);
-    writer_.write(msg_);
+    return writer_.write(msg_);
   }
-  void write_marker(long tick) override {
+  bool write_marker(long tick) override {
     fw::SampleHeader h;
     h.tick = tick;
     put_header(h, kFlagEndOfTick | kFlagNoSample, msg_);
-    writer_.write(msg_);
+    return writer_.write(msg_);
   }
 
  private:
@@ -163,9 +175,9 @@ class TypedChannel final : public WireChannel {
   std::uint64_t missed() const override { return queue_.missed(); }
   bool enter_through(long tick, double period_s, double seconds) override {
     return lockstep_until(
-        through_, tick, seconds,
+        through_, lost_, tick, seconds,
         [&] {
-          return take_lockstep_one(reader_, through_, [&](const Idl& m) {
+          return take_lockstep_one(reader_, through_, lost_, [&](const Idl& m) {
             from_wire(m, scratch_);
             const fw::SampleHeader h = get_header(m);
             // As the simulator's link takes it: at the producer's tick time (its initial
@@ -176,23 +188,27 @@ class TypedChannel final : public WireChannel {
         },
         [&](double left) { return reader_.wait_for_data(left); });
   }
+  long lost_after() const override { return lost_; }
   std::size_t release_due(long tick, double t) override {
     const std::size_t n = queue_.release(t, [this](const auto& held) {
       to_wire(held.sample, msg_);
       fw::SampleHeader h = held.header;
       h.arrival = held.egress;
       put_header(h, 0, msg_);
-      writer_.write(msg_);
+      failed_ = !writer_.write(msg_) || failed_;
     });
     fw::SampleHeader end;
     end.tick = tick;
     put_header(end, kFlagEndOfTick | kFlagNoSample, msg_);
-    writer_.write(msg_);
+    failed_ = !writer_.write(msg_) || failed_;
     return n;
   }
+  bool write_failed() const override { return failed_; }
 
  private:
-  long through_ = -2;
+  long through_ = kNoTickYet;
+  long lost_ = kNoTickYet;
+  bool failed_ = false;
   Reader<Idl, PubSub> reader_;
   Writer<Idl, PubSub> writer_;
   fw::DelayChannel& channel_;
