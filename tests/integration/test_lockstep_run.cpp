@@ -19,11 +19,7 @@ constexpr int kDomainPaper = 52;
 constexpr int kDomainExample = 53;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p =
-      fs::path(::testing::TempDir()) / ("tether-lockstep-" + std::to_string(getpid()) + "-" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
+  return test::scratch_dir("lockstep", name);
 }
 
 // The first line where two files differ, or "" when they are the same bytes.

@@ -11,6 +11,7 @@
 
 #include <dirent.h>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -122,6 +123,15 @@ inline std::vector<pid_t> children_matching(pid_t parent, const std::string& nee
 
 inline bool alive(pid_t pid) {
   return kill(pid, 0) == 0;
+}
+
+// An empty folder of its own for a test: <temp>/tether-<what>-<pid>-<name>, made afresh.
+inline std::filesystem::path scratch_dir(const std::string& what, const std::string& name) {
+  const std::filesystem::path p = std::filesystem::temp_directory_path() /
+                                  ("tether-" + what + "-" + std::to_string(getpid()) + "-" + name);
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
 }
 
 inline std::string read_text(const std::string& path) {

@@ -132,6 +132,7 @@ RunRecording load_run_folder(const std::string& run_dir) {
   const std::map<std::string, std::size_t> col = recording_header(in, rec_path.string(), out);
   const std::vector<std::string>& need = out.names;
   std::vector<std::size_t> idx;
+  idx.reserve(need.size());
   for (const auto& c : need) idx.push_back(col.at(c));
   std::string line;
   std::vector<std::vector<double>>& v = out.columns;
