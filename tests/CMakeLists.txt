@@ -17,6 +17,7 @@ add_executable(tether-unit-tests
   unit/test_topology.cpp
   unit/test_monitor_decimator.cpp
   unit/test_monitor_plan.cpp
+  unit/test_deployment_bounds.cpp
   unit/test_relay_faults.cpp
   unit/test_command_checks.cpp
   unit/test_table_recovery.cpp
@@ -192,3 +193,6 @@ target_compile_definitions(tether-security-tests PRIVATE
   TETHER_SECURITY_PEER="$<TARGET_FILE:tether-security-peer>")
 gtest_discover_tests(tether-security-tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "security."
   PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+option(TETHER_FUZZ "Build libFuzzer harnesses of the parsers (clang; see tests/fuzz/)" OFF)
+add_subdirectory(fuzz)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "framework/registry.h"
@@ -89,24 +90,50 @@ void MapReader::missing(const std::string& key, const std::string& why) const {
   fail(key, "is required" + (why.empty() ? "" : " (" + why + ")"));
 }
 
-void check_unique_keys(const Source& src, const YAML::Node& node, const std::string& path) {
+namespace {
+
+// The walk of check_unique_keys: each node once. An alias is the node it names (the same
+// mark), so a document of nested aliases ("a billion laughs") costs its size, not its
+// expansion; and a document is refused past a million nodes, before anything reads it.
+struct KeyWalk {
+  static constexpr std::size_t kMaxNodes = 1'000'000;
+  std::set<int> seen;  // the marks of nodes with children already walked
+  std::size_t nodes = 0;
+};
+
+void check_unique_keys(const Source& src, const YAML::Node& node, const std::string& path,
+                       KeyWalk& walk) {
+  if (++walk.nodes > KeyWalk::kMaxNodes) {
+    src.fail(node, path.empty() ? "(document)" : path,
+             "more than " + std::to_string(KeyWalk::kMaxNodes) + " nodes: not a deployment");
+  }
+  if (!node.IsSequence() && !node.IsMap()) return;
+  const int at = node.Mark().pos;
+  if (at >= 0 && !walk.seen.insert(at).second) return;  // an alias of a node already walked
   const auto child = [&path](const std::string& k) { return path.empty() ? k : path + "." + k; };
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      check_unique_keys(src, node[i], path + "[" + std::to_string(i) + "]");
+      check_unique_keys(src, node[i], path + "[" + std::to_string(i) + "]", walk);
     }
+    return;
   }
-  if (!node.IsMap()) return;
   std::map<std::string, int> first_line;
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string k = key_text(it->first);
-    const auto [at, fresh] = first_line.emplace(k, line_of(it->first));
+    const auto [line, fresh] = first_line.emplace(k, line_of(it->first));
     if (!fresh) {
       src.fail(it->first, child(k),
-               "duplicate key (also at line " + std::to_string(at->second) + ")");
+               "duplicate key (also at line " + std::to_string(line->second) + ")");
     }
-    check_unique_keys(src, it->second, child(k));
+    check_unique_keys(src, it->second, child(k), walk);
   }
+}
+
+}  // namespace
+
+void check_unique_keys(const Source& src, const YAML::Node& node, const std::string& path) {
+  KeyWalk walk;
+  check_unique_keys(src, node, path, walk);
 }
 
 double as_number(const Source& src, const YAML::Node& n, const std::string& key) {

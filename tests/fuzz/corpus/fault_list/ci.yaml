@@ -1,0 +1,11 @@
+faults:
+  - {at: 3, kind: loss, duration: 2, probability: 0.3}
+  - {at: 5.5, kind: burst_loss, duration: 2, burst_s: 0.05, every_s: 0.5}
+  - {at: 8, kind: duplicate, duration: 2, probability: 0.5}
+  - {at: 10.5, kind: reorder, duration: 2, probability: 0.3, by_s: 0.004}
+  - {at: 13, kind: spike, duration: 2, factor: 3}
+  - {at: 16, kind: fast_fall, peak_s: 0.1, rate: 2}
+  - {at: 18, kind: blackout, duration: 0.5}
+  - {at: 42, kind: mute, component: master, duration: 0.5}
+  - {at: 45, kind: kill, component: slave}
+  - {at: 52, kind: kill, component: controller}

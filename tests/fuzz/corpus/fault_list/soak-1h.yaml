@@ -1,0 +1,22 @@
+faults:
+  - {at: 205, kind: loss, duration: 5, probability: 0.3}
+  - {at: 965, kind: kill, component: relay}
+  - {at: 565, kind: burst_loss, duration: 5, burst_s: 0.05, every_s: 0.5}
+  - {at: 725, kind: mute, component: controller, duration: 0.5}
+  - {at: 925, kind: duplicate, duration: 5, probability: 0.5}
+  - {at: 1030, kind: duplicate, duration: 5, probability: 0.3}
+  - {at: 1085, kind: kill, component: master}
+  - {at: 1285, kind: reorder, duration: 5, probability: 0.3, by_s: 0.004}
+  - {at: 1445, kind: mute, component: slave, duration: 1}
+  - {at: 1645, kind: spike, duration: 3, factor: 3}
+  - {at: 1805, kind: kill, component: controller}
+  - {at: 2005, kind: fast_fall, peak_s: 0.15, rate: 2}
+  - {at: 2150, kind: reorder, duration: 5, probability: 0.2, by_s: 0.003}
+  - {at: 2165, kind: mute, component: relay, duration: 0.5}
+  - {at: 2365, kind: blackout, duration: 1}
+  - {at: 2525, kind: kill, component: slave}
+  - {at: 72, kind: loss, duration: 3, probability: 0.1}
+  - {at: 2885, kind: kill, component: operator}
+  - {at: 9085, kind: mute, component: master, duration: 0.5}
+  - {at: 9245, kind: kill, component: environment}
+  - {at: 9445, kind: blackout, duration: 0.5, channels: [measurements]}
