@@ -73,6 +73,7 @@ add_library(tether_launch
   launch/merge.cpp
   launch/table_recovery.cpp
   launch/table_spool.cpp
+  launch/table_room.cpp
 )
 target_link_libraries(tether_launch PUBLIC tether_runtime nlohmann_json::nlohmann_json)
 add_subdirectory(monitor)

@@ -58,6 +58,13 @@ TEST_F(RunCli, UnknownDataWriterProfileIsNamed) {
   expect_rejected({"--set", "dds.periodic_profile=fast"}, "dds.periodic_profile: ");
 }
 
+TEST_F(RunCli, TablesThatWouldNotFitInTheSpoolAreRefusedBeforeAnythingStarts) {
+  // 2 10^8 ticks: the controller's table alone would be 66 GB, more than any /dev/shm here.
+  expect_rejected({"--set", "duration_s=200000"},
+                  "paper.yaml: duration_s: the components record every tick, and their tables "
+                  "would take ");
+}
+
 TEST_F(RunCli, LockstepWithAnUnknownProfileOrWithRestartIsRefused) {
   expect_rejected({"--lockstep", "--set", "dds.lockstep_profile=nope"}, "dds.lockstep_profile: ");
   expect_rejected({"--lockstep", "--set", "dds.lockstep_profile=nope"},

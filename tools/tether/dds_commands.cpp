@@ -11,10 +11,12 @@
 #include "runtime/config/deployment_topology.h"
 #include "runtime/dds/participant_app.h"
 #include "runtime/dds/security_access.h"
+#include "runtime/dds/table.h"
 #include "runtime/launch/deploy.h"
 #include "runtime/launch/host_check.h"
 #include "runtime/launch/launcher.h"
 #include "runtime/launch/protocol.h"
+#include "runtime/launch/table_room.h"
 #include "runtime/record/run_inputs.h"
 
 namespace tether::cli {
@@ -81,6 +83,16 @@ bool load(const std::string& path, const std::vector<std::string>& overrides,
   return keystore_ok(path, d, participants ? *participants : dds::instance_names(d));
 }
 
+// The tables of `names` must fit in the spool (launch/table_room.h); false (and the error
+// said) when they would not.
+bool tables_fit(const std::string& path, const runtime::Deployment& d,
+                const std::vector<std::string>& names) {
+  const std::string bad = launch::check_table_room(d, names, dds::kTableSpoolRoot);
+  if (bad.empty()) return true;
+  std::cerr << "error: " << path << ": " << bad << "\n";
+  return false;
+}
+
 // A lockstep run cannot restart a component: a new process cannot take up the steps of the
 // one that died. False (and the error said) when both were asked for.
 bool restart_allowed(const std::string& path, const runtime::Deployment& d, bool restart) {
@@ -119,6 +131,7 @@ int run_run(const RunOptions& given, const std::string& self_exe) {
   std::vector<runtime::RunInput> inputs;
   if (!load(o.deployment, o.overrides, d, &resolved, &inputs)) return 2;
   if (!restart_allowed(o.deployment, d, o.restart)) return 2;
+  if (!tables_fit(o.deployment, d, dds::instance_names(d))) return 2;
   auto lo = launcher_options<RunOptions, launch::LaunchOptions>(o, self_exe, resolved);
   lo.inputs = inputs;
   lo.quiet = o.quiet;

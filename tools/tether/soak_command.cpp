@@ -11,7 +11,9 @@
 #include "runtime/config/deployment_loader.h"
 #include "runtime/dds/participant_app.h"
 #include "runtime/dds/security_access.h"
+#include "runtime/dds/table.h"
 #include "runtime/launch/launcher.h"
+#include "runtime/launch/table_room.h"
 #include "runtime/record/run_folder.h"
 #include "runtime/record/run_inputs.h"
 #include "runtime/soak/live_view.h"
@@ -89,6 +91,14 @@ int run_soak(const SoakOptions& o, const std::string& self_exe) {
     std::cerr << "error: " << spec.deployment << ": lockstep: a soak runs in real time (its "
               << "faults kill and mute processes, which a lockstep run cannot step without)\n";
     return 2;
+  }
+  if (o.check.empty()) {
+    const std::string bad =
+        launch::check_table_room(d, dds::instance_names(d), dds::kTableSpoolRoot);
+    if (!bad.empty()) {
+      std::cerr << "error: " << spec.deployment << ": " << bad << "\n";
+      return 2;
+    }
   }
   std::vector<std::string> participants = dds::instance_names(d);
   participants.push_back(dds::kSoakParticipant);  // its live view
