@@ -168,7 +168,9 @@ ProfileExtremes sample_extremes(const DelayProfile& profile, double t0, double t
   require(t1 >= t0, "sample_extremes: t1 < t0");
   require(dt > 0.0, "sample_extremes: step must be > 0");
   const double span = (t1 - t0) / dt;
-  require(span <= 1e9, "sample_extremes: more than 1e9 samples");
+  // The loader allows 1e9 ticks, and a relay's profile is checked a second past the run's end
+  // (runtime/config/shorthand.cpp): room for both, so that no allowed run fails here.
+  require(span <= 1.001e9, "sample_extremes: more than 1.001e9 samples");
   // The slack absorbs rounding in (t1 - t0) / dt so that t1 = t0 + n dt counts n steps.
   const auto steps = static_cast<std::uint64_t>(std::floor(span * (1.0 + 1e-12)));
 

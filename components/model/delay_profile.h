@@ -134,7 +134,8 @@ struct ProfileExtremes {
 // A periodic profile (period_s() > 0) whose period is a whole number of steps repeats its
 // samples, so only t0 .. t0 + period and t1 are visited: a restarted component validates an
 // hour-long deployment in microseconds, not in the 0.7 s the whole hour's samples took.
-// Throws std::invalid_argument on non-finite bounds, t1 < t0, dt <= 0, or more than 1e9 samples.
+// Throws std::invalid_argument on non-finite bounds, t1 < t0, dt <= 0, or more than 1.001e9
+// samples (the loader's 1e9 ticks and a second).
 ProfileExtremes sample_extremes(const DelayProfile& profile, double t0, double t1, double dt);
 
 }  // namespace tether::model
