@@ -39,6 +39,7 @@ target_link_libraries(tether_runtime PUBLIC tether_framework yaml-cpp spdlog::sp
 # The DDS host: one participant per component instance, QoS from the deployment's profiles.
 add_library(tether_dds
   dds/dds_context.cpp
+  dds/table_room.cpp
   dds/periodic_loop.cpp
   dds/wire_types.cpp
   dds/participant_app.cpp
@@ -73,7 +74,6 @@ add_library(tether_launch
   launch/merge.cpp
   launch/table_recovery.cpp
   launch/table_spool.cpp
-  launch/table_room.cpp
 )
 target_link_libraries(tether_launch PUBLIC tether_runtime nlohmann_json::nlohmann_json)
 add_subdirectory(monitor)

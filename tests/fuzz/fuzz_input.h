@@ -4,14 +4,18 @@
 // deployment/soak.yaml (a soak spec's `deployment: soak.yaml`).
 #pragma once
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "runtime/config/yaml_reader.h"
 
 namespace tether::fuzz {
 
@@ -47,6 +51,25 @@ inline std::string split_sets(const std::uint8_t* data, std::size_t size,
     text = end == std::string::npos ? "" : text.substr(end + 1);
   }
   return text;
+}
+
+// Runs load(path, sets) on the input as the file `name` with its --set lines. A
+// DeploymentError is the loader's answer to a bad file; anything else escapes to the fuzzer.
+template <class Load>
+void load_as_file(const std::uint8_t* data, std::size_t size, const std::string& name,
+                  Load&& load) {
+  std::vector<std::string> sets;
+  const std::string text = split_sets(data, size, sets);
+  const std::string path =
+      as_file(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), name);
+  try {
+    load(path, sets);
+  } catch (const runtime::DeploymentError&) {
+  }
+  std::remove(path.c_str());
+  // Building the graph names a logger per instance; a process loads once, a fuzzer millions
+  // of times with made-up names, which would fill spdlog's registry.
+  spdlog::drop_all();
 }
 
 }  // namespace tether::fuzz

@@ -2,26 +2,14 @@
 // spec is a DeploymentError naming the file, line and key; anything else is a defect.
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-
-#include <spdlog/spdlog.h>
 
 #include "fuzz_input.h"
-#include "runtime/config/yaml_reader.h"
 #include "runtime/soak/soak_spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::vector<std::string> sets;
-  const std::string text = tether::fuzz::split_sets(data, size, sets);
-  const std::string path = tether::fuzz::as_file(reinterpret_cast<const std::uint8_t*>(text.data()),
-                                                 text.size(), "soak.yaml");
-  try {
-    tether::soak::load_soak_spec(path, sets, std::nullopt);
-  } catch (const tether::runtime::DeploymentError&) {
-  }
-  std::remove(path.c_str());
-  // Building the graph names a logger per instance; a process loads once, a fuzzer millions
-  // of times with made-up names, which would fill spdlog's registry.
-  spdlog::drop_all();
+  tether::fuzz::load_as_file(data, size, "soak.yaml",
+                             [](const std::string& path, const std::vector<std::string>& sets) {
+                               tether::soak::load_soak_spec(path, sets, std::nullopt);
+                             });
   return 0;
 }

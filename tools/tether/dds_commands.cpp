@@ -12,11 +12,11 @@
 #include "runtime/dds/participant_app.h"
 #include "runtime/dds/security_access.h"
 #include "runtime/dds/table.h"
+#include "runtime/dds/table_room.h"
 #include "runtime/launch/deploy.h"
 #include "runtime/launch/host_check.h"
 #include "runtime/launch/launcher.h"
 #include "runtime/launch/protocol.h"
-#include "runtime/launch/table_room.h"
 #include "runtime/record/run_inputs.h"
 
 namespace tether::cli {
@@ -83,11 +83,11 @@ bool load(const std::string& path, const std::vector<std::string>& overrides,
   return keystore_ok(path, d, participants ? *participants : dds::instance_names(d));
 }
 
-// The tables of `names` must fit in the spool (launch/table_room.h); false (and the error
+// The tables of `names` must fit in the spool (dds/table_room.h); false (and the error
 // said) when they would not.
 bool tables_fit(const std::string& path, const runtime::Deployment& d,
                 const std::vector<std::string>& names) {
-  const std::string bad = launch::check_table_room(d, names, dds::kTableSpoolRoot);
+  const std::string bad = dds::check_table_room(d, names, dds::kTableSpoolRoot);
   if (bad.empty()) return true;
   std::cerr << "error: " << path << ": " << bad << "\n";
   return false;

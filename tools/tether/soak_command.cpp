@@ -12,8 +12,8 @@
 #include "runtime/dds/participant_app.h"
 #include "runtime/dds/security_access.h"
 #include "runtime/dds/table.h"
+#include "runtime/dds/table_room.h"
 #include "runtime/launch/launcher.h"
-#include "runtime/launch/table_room.h"
 #include "runtime/record/run_folder.h"
 #include "runtime/record/run_inputs.h"
 #include "runtime/soak/live_view.h"
@@ -93,8 +93,7 @@ int run_soak(const SoakOptions& o, const std::string& self_exe) {
     return 2;
   }
   if (o.check.empty()) {
-    const std::string bad =
-        launch::check_table_room(d, dds::instance_names(d), dds::kTableSpoolRoot);
+    const std::string bad = dds::check_table_room(d, dds::instance_names(d), dds::kTableSpoolRoot);
     if (!bad.empty()) {
       std::cerr << "error: " << spec.deployment << ": " << bad << "\n";
       return 2;

@@ -1,5 +1,6 @@
 #include "runtime/dds/component_host.h"
 
+#include "runtime/dds/table_room.h"
 #include "runtime/record/columns_meta.h"
 
 #include <unistd.h>
@@ -25,7 +26,7 @@ ComponentHost::ComponentHost(const runtime::Deployment& d, const std::string& in
       health_in_(ctx(), d.dds.topic("health"), d.dds.event_profile),
       safety_(setup_.inputs(), graph().input_max_ages(index()), d.period_s, setup_.logger()),
       signals_out_(ctx(), signals_topic(*d.find(instance)), d.dds.periodic_profile),
-      table_(table_columns(setup_, {}), ticks(), first_row()) {
+      table_(table_columns(node()), ticks(), first_row()) {
   const auto& sigs = setup_.signals();
   for (std::size_t i = 0; i < sigs.size(); ++i) {
     if (sigs[i].format == fw::SignalFormat::kExact) table_.exact(2 + i);  // after k and t
@@ -38,22 +39,13 @@ ComponentHost::ComponentHost(const runtime::Deployment& d, const std::string& in
   frame_.values().resize(setup_.signals().size());
 }
 
-std::vector<std::string> ComponentHost::table_columns(const fw::Setup& s,
-                                                      const std::vector<Input>&) {
-  std::vector<std::string> cols = {"k", "t"};
-  for (const auto& sig : s.signals()) cols.push_back(sig.name);
-  cols.push_back("safe");
-  for (const auto& in : s.inputs()) cols.push_back("age_" + in->name() + "_ms");
-  return cols;
-}
-
 namespace {
 std::size_t position(const runtime::Graph& g, std::size_t node) {
   const auto& o = g.order();
   return static_cast<std::size_t>(std::find(o.begin(), o.end(), node) - o.begin());
 }
 
-// The table's columns explained, in table_columns' order (<name>.meta.json).
+// The table's columns explained, in table_columns' order (<name>.meta.json, table_room.h).
 std::vector<runtime::ColumnMeta> table_meta(const fw::Setup& s) {
   std::vector<runtime::ColumnMeta> m = {{"k", "", "the tick"},
                                         {"t", "s", "the tick's time k * period"}};
@@ -205,7 +197,7 @@ bool ComponentHost::lockstep_tick(long k, double t) {
     conditions_[i] = {};
     if (!in.reader) continue;
     if (!in.reader->take_through(k - in.lag, in.newest_only, kLockstepWait_s)) {
-      if (in.reader->lost_after() != -2) {
+      if (in.reader->lost_after() != kNoTickYet) {
         log().error("lockstep: a message of {} (input {}) after its tick {} was lost", in.producer,
                     in.port->name(), in.reader->lost_after());
       } else {

@@ -62,7 +62,6 @@ class ComponentHost final : public ParticipantApp {
   void publish_signals(long k, double t);
   void record(long k, double t);
   bool write_outputs(long k, const fw::SampleHeader& h);
-  static std::vector<std::string> table_columns(const fw::Setup& s, const std::vector<Input>& in);
 
   fw::Component& component_;
   fw::Setup& setup_;

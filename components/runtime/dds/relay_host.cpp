@@ -2,29 +2,20 @@
 
 #include "runtime/config/yaml_reader.h"
 #include "runtime/dds/component_host.h"
+#include "runtime/dds/table_room.h"
 #include "runtime/record/columns_meta.h"
 
 #include <cmath>
 
 namespace tether::dds {
-namespace {
-
-std::vector<std::string> relay_columns(const fw::Setup& s) {
-  std::vector<std::string> cols = {"k", "t"};
-  for (const auto& sig : s.signals()) cols.push_back(sig.name);
-  return cols;
-}
-
-}  // namespace
-
 RelayHost::RelayHost(const runtime::Deployment& d, const std::string& instance,
                      const std::string& run_dir)
     : ParticipantApp(d, instance, run_dir),
       host_(*node().channels),
       settings_(host_.settings()),
       stamps_out_(ctx(), stamps_topic(*d.find(instance)), d.dds.periodic_profile),
-      table_(relay_columns(*node().setup),
-             static_cast<long>(std::llround(d.duration_s / d.period_s)), first_row()) {
+      table_(table_columns(node()), static_cast<long>(std::llround(d.duration_s / d.period_s)),
+             first_row()) {
   if (d.lockstep) table_.exact_all();  // merged into the recording: exactly (component_host)
   const runtime::Graph& g = graph();
   for (const runtime::GraphEdge& e : g.edges()) {
@@ -136,10 +127,13 @@ bool RelayHost::lockstep_tick(long k, double t) {
     for (Channel& c : channels_) {
       if (c.producer != n) continue;
       if (!c.wire->enter_through(k, Ts, kLockstepWait_s)) {
-        log().error("lockstep: tick {} of {} {}", k, graph().nodes()[n].name(),
-                    c.wire->lost_after() != -2 ? "is past a lost message (after tick " +
-                                                     std::to_string(c.wire->lost_after()) + ")"
-                                               : "did not come within 10 s");
+        if (c.wire->lost_after() != kNoTickYet) {
+          log().error("lockstep: a message of {} after its tick {} was lost",
+                      graph().nodes()[n].name(), c.wire->lost_after());
+        } else {
+          log().error("lockstep: tick {} of {} did not come within {:.0f} s", k,
+                      graph().nodes()[n].name(), kLockstepWait_s);
+        }
         return false;
       }
     }

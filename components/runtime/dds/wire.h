@@ -25,6 +25,9 @@ constexpr std::uint8_t kFlagNoSample = 4;
 // How long a lockstep step waits for a peer's tick before it gives the run up: far longer
 // than any tick takes (milliseconds), short enough that a dead peer ends the run soon.
 constexpr double kLockstepWait_s = 10.0;
+// A lockstep reader's "no tick yet" (before the producer's first end of tick) and lost_after()'s
+// "none lost".
+constexpr long kNoTickYet = -2;
 
 // One input of the hosted component, fed by a topic.
 class WireReader {
@@ -39,7 +42,7 @@ class WireReader {
   // queued) and delivers their samples: every one in order, or only the newest (a direct
   // connection, as the lockstep simulator delivers it). False after `seconds` without it.
   virtual bool take_through(long tick, bool newest_only, double seconds) = 0;
-  // After which tick of the producer a message never came (-2: none lost).
+  // After which tick of the producer a message never came (kNoTickYet: none lost).
   virtual long lost_after() const = 0;
 };
 

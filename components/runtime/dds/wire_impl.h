@@ -4,8 +4,7 @@
 // (the header is handled here). Registered before main(), like component kinds.
 #pragma once
 
-#include <time.h>
-
+#include "runtime/dds/periodic_loop.h"
 #include "runtime/dds/wire.h"
 
 namespace tether::dds {
@@ -30,7 +29,6 @@ fw::SampleHeader get_header(const Idl& m) {
 // marker; returns false when none was queued. `through` becomes its tick at its end of tick.
 // Every producer ends every tick, so ends come one tick apart: one that skips a tick means a
 // message was lost, and `lost` says after which tick (a lockstep run then cannot go on).
-constexpr long kNoTickYet = -2;
 template <class Idl, class PubSub, class F>
 bool take_lockstep_one(Reader<Idl, PubSub>& r, long& through, long& lost, F&& on_sample) {
   return r.take_one([&](const Idl& m) {
@@ -48,18 +46,13 @@ bool take_lockstep_one(Reader<Idl, PubSub>& r, long& through, long& lost, F&& on
 template <class Take, class Wait>
 bool lockstep_until(const long& through, const long& lost, long tick, double seconds, Take&& take,
                     Wait&& wait) {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  const double give_up =
-      static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec) + seconds;
+  const std::int64_t give_up = monotonic_ns() + static_cast<std::int64_t>(seconds * 1e9);
   while (through < tick) {
     if (take()) {
       if (lost != kNoTickYet) return false;
       continue;
     }
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    const double left =
-        give_up - (static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec));
+    const double left = static_cast<double>(give_up - monotonic_ns()) * 1e-9;
     if (left <= 0 || !wait(left)) return false;
   }
   return true;

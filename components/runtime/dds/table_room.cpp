@@ -1,13 +1,20 @@
-#include "runtime/launch/table_room.h"
+#include "runtime/dds/table_room.h"
 
 #include <sys/statvfs.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "runtime/graph/graph.h"
+namespace tether::dds {
 
-namespace tether::launch {
+std::vector<std::string> table_columns(const runtime::GraphNode& node) {
+  std::vector<std::string> cols = {"k", "t"};
+  for (const auto& sig : node.setup->signals()) cols.push_back(sig.name);
+  if (node.channels) return cols;  // a relay records its channels' delays and faults only
+  cols.push_back("safe");
+  for (const auto& in : node.setup->inputs()) cols.push_back("age_" + in->name() + "_ms");
+  return cols;
+}
 
 double table_bytes(const runtime::Deployment& d, const std::vector<std::string>& instances) {
   const runtime::Graph g(d);
@@ -16,12 +23,8 @@ double table_bytes(const runtime::Deployment& d, const std::vector<std::string>&
   for (const std::string& name : instances) {
     const std::size_t n = g.index(name);
     if (n == runtime::GraphEdge::kNone) continue;
-    const runtime::GraphNode& node = g.nodes()[n];
-    // k, t, the signals, then (a component) its safe flag and an age per input; and the
-    // table's hidden row mark (dds/component_host.cpp, dds/relay_host.cpp).
-    double columns = 2.0 + static_cast<double>(node.setup->signals().size()) + 1.0;
-    if (!node.channels) columns += 1.0 + static_cast<double>(node.setup->inputs().size());
-    bytes += ticks * columns * 8.0;
+    // Its columns and the table's hidden row mark.
+    bytes += ticks * static_cast<double>(table_columns(g.nodes()[n]).size() + 1) * 8.0;
   }
   return bytes;
 }
@@ -41,4 +44,4 @@ std::string check_table_room(const runtime::Deployment& d,
   return msg;
 }
 
-}  // namespace tether::launch
+}  // namespace tether::dds
