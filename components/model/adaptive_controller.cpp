@@ -223,8 +223,13 @@ void AdaptivePredictiveController::schedule(long k, double m_k) {
   const double hi = cfg_.gains.lambda;
   const double target =
       d_eff > 0.0 ? std::clamp(sc.lambda_delay_product / d_eff, sc.lambda_min, hi) : hi;
+  // A start (the run's first step, or a restart after safe mode or a process restart) takes
+  // the target at once: the rate limit bounds the λ' X3 term of an output already running,
+  // and there is none yet. Walking down from λ_max instead left a restart at a long round
+  // trip with λ d far above c for the first few hundred milliseconds, the loop excited and
+  // identification fed by the oscillation (the one-hour soak's restarts at d = 0.2 s).
   const double dmax = sc.lambda_rate * cfg_.period_s;
-  lambda_ += std::clamp(target - lambda_, -dmax, dmax);
+  lambda_ = k == k_first_ ? target : lambda_ + std::clamp(target - lambda_, -dmax, dmax);
   if (sc.scale_omega) {
     omega_ = cfg_.gains.omega * std::max(lambda_ / hi, sc.omega_min_ratio);
   }

@@ -10,7 +10,9 @@
 // - a device that kept running moved continuously (no step larger than its speed allows);
 // - bounded, and every component out of safe mode within 2 s of the outage's end. The soak's
 //   bound for a kill is 15 s, for the process to start and be discovered; here the restart is
-//   immediate, so the tighter bound of its other faults applies.
+//   immediate, so the tighter bound of its other faults applies;
+// - under the robust profile, the schedule's λ·d ≤ c from the outage's end: every start
+//   takes the schedule's target, so a restart at d = 0.2 s does not begin at λ_max.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/adaptive_mpc_params.h"
 #include "environment/environment.h"
 #include "model/device_dynamics.h"
 #include "support/paper.h"
@@ -27,6 +30,7 @@ namespace {
 
 struct Trace {
   std::vector<double> t, xm, vm, xs, vs;
+  std::vector<double> lambda_d;  // λ d of the adaptive MPC's step, 0 when it is not active
   std::vector<bool> any_safe;
   runtime::SimResult result;
 };
@@ -36,7 +40,15 @@ Trace run(const runtime::Deployment& d, const std::vector<runtime::ComponentFaul
   for (const auto& f : faults) exec.add_fault(f);
   Trace tr;
   const std::size_t nodes = exec.graph().nodes().size();
+  const std::size_t ctrl = exec.graph().index("controller");
   tr.result = exec.run([&](const runtime::RecordRow& r) {
+    // The controller's own signals, looked up each row: a restart builds a new component.
+    const fw::Setup* setup = exec.graph().nodes()[ctrl].setup.get();
+    double lambda = 0.0;
+    for (const fw::SignalInfo& s : setup->signals()) {
+      if (s.name == "lambda") lambda = *s.value;
+    }
+    tr.lambda_d.push_back(r.get("active") > 0.5 ? lambda * r.get("d") : 0.0);
     tr.t.push_back(r.get("t"));
     tr.xm.push_back(r.get("x_m"));
     tr.vm.push_back(r.get("v_m"));
@@ -190,6 +202,20 @@ TEST_P(LockstepRestart, ResumesWhereTheOutagesPhysicsTookItAndRecovers) {
   const double rms = rms_max(hit, worst), clean_rms = rms_max(clean, clean_worst);
   EXPECT_LE(rms, std::max(0.02, 1.25 * clean_rms)) << "uninterrupted: " << clean_rms;
   EXPECT_LE(worst, 0.5);
+  if (c.robust) {
+    // The schedule's bound on the loop's delay phase, λ d ≤ c, holds from the outage's end
+    // (a restart's first step included) as in the uninterrupted run: a restart starts at the
+    // target, not at λ_max. During the outage itself a held m lets d grow faster than λ may
+    // fall; the controller's inputs are stale then and safe mode decides.
+    const double cap =
+        runtime::params_of<AdaptiveMpcParams>(d_, "controller").gains.schedule.lambda_delay_product;
+    const auto max_after = [&](const Trace& tr) {
+      double v = 0.0;
+      for (std::size_t i = row_at(tr, end); i < tr.t.size(); ++i) v = std::max(v, tr.lambda_d[i]);
+      return v;
+    };
+    EXPECT_LE(max_after(hit), cap * (1.0 + 1e-12)) << "uninterrupted: " << max_after(clean);
+  }
 }
 
 std::vector<Case> cases() {
