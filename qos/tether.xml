@@ -183,10 +183,23 @@
     </data_reader>
 
     <!-- Events and health: reliable and transient local, so a late joiner sees the last
-         state of every component (the health type is keyed by component name). -->
+         state of every component (the health type is keyed by component name).
+         The writer's resource limits bound its history to two samples. With KEEP_LAST 1
+         alone, Fast DDS 2.9.1 now and then kept one old sample in a health writer's history
+         for good; every heartbeat (3 s) then carried a GAP from that sample to the newest,
+         and every reader walked it one sequence number at a time in its receive thread. At
+         10 Hz that grew by 30 numbers every 3 s: after 25 minutes each GAP cost 2-3 ms of
+         CPU in every process at once, under SCHED_FIFO, and stalled every loop on the
+         machine (docs/results/soak-1h.md). A full history evicts its oldest sample first. -->
     <data_writer profile_name="event">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2</max_samples>
+          <max_instances>2</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>2</allocated_samples>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/attributes/PublisherAttributes.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "runtime/dds/dds_context.h"
@@ -61,6 +63,25 @@ TEST(QosProfiles, LanProfileIsBoundToTheDeploymentsInterfaceAddress) {
   EXPECT_EQ(udp_whitelist(qos), std::vector<std::string>{"192.0.2.7"});
   // The shared descriptor the XML parser holds is untouched.
   EXPECT_TRUE(udp_whitelist(qos_of("lan")).empty());
+}
+
+// The health writer's history is bounded by its resource limits, not by KEEP_LAST alone: Fast
+// DDS 2.9.1 now and then kept one old health sample for good, and the GAP every heartbeat
+// then sent to every reader grew with the run until it stalled the machine's loops (the XML
+// says how). A full history evicts its oldest sample, whatever instance it belongs to.
+TEST(QosProfiles, TheEventWritersHistoryIsBoundedByItsResourceLimits) {
+  check_profiles(project_profiles("loopback_udp"));
+  namespace xml = eprosima::fastrtps::xmlparser;
+  eprosima::fastrtps::PublisherAttributes attr;
+  ASSERT_EQ(xml::XMLProfileManager::fillPublisherAttributes("event", attr, false),
+            xml::XMLP_ret::XML_OK);
+  EXPECT_EQ(attr.topic.historyQos.kind, eprosima::fastrtps::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(attr.topic.historyQos.depth, 1);
+  EXPECT_EQ(attr.qos.m_reliability.kind, eprosima::fastrtps::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(attr.qos.m_durability.kind, eprosima::fastrtps::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(attr.topic.resourceLimitsQos.max_samples_per_instance, 1);
+  EXPECT_GE(attr.topic.resourceLimitsQos.max_samples, 1);
+  EXPECT_LE(attr.topic.resourceLimitsQos.max_samples, 2);
 }
 
 }  // namespace
