@@ -35,6 +35,13 @@ class DevicePorts {
     force = s.force;
     seq = static_cast<double>(s.command_seq);
   }
+  // The round trip the controller's newest command says it measured (0 before any): what the
+  // watch on the controller follows. The delayed input's, which the plausibility filter has
+  // passed; the cap bounds what any command can claim.
+  double round_trip_s() const {
+    const CommandSample* c = command.newest();
+    return c ? c->round_trip : 0.0;
+  }
   fw::Counters counters() const {
     return {
         {"commands_rejected_out_of_order", integrator_.rejected_out_of_order()},

@@ -34,6 +34,9 @@ struct CommandSample {
   double sent_at = 0.0;  // controller clock
   double f_cs = 0.0;     // slave command [N]
   double f_cm = 0.0;     // master command [N]
+  // The round trip the controller measured when it sent this [s] (0: none yet). A device's
+  // watch on its controller follows it (framework/safety.h, AgeBound), within a cap.
+  double round_trip = 0.0;
 };
 
 // A command as delivered: header.arrival is when it reaches the device (its device clock);

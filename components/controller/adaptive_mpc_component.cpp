@@ -75,6 +75,13 @@ class AdaptiveMpcComponent : public fw::Component {
       if (record_inputs_) inputs_.capture(nullptr, nullptr, true, true, suspended_since);
     }
     if (tick.safe) cmd.f_cm = cmd.f_cs = 0.0;  // devices in safe mode ignore them anyway
+    // The round trip of the newest measurement. Between measurements t - m grows by a period
+    // a period: followed, a dead slave's silence would raise its own watch's bound to the cap.
+    if (tm.active && tm.sample_stamp > rt_stamp_) {
+      rt_stamp_ = tm.sample_stamp;
+      round_trip_ = tm.d;
+    }
+    cmd.round_trip = round_trip_;  // the devices' watches on the controller follow it
     command_.write(cmd);
     record(cmd, tm);
   }
@@ -91,6 +98,10 @@ class AdaptiveMpcComponent : public fw::Component {
     }
     controller_.resume(theta, last.t);
   }
+
+  // What the newest measurement gave (held through a gap and a freeze): its watches on the
+  // devices follow it.
+  double link_round_trip_s() const override { return round_trip_; }
 
   fw::Counters counters() const override {
     const auto& rt = controller_.round_trip().counters();
@@ -170,6 +181,8 @@ class AdaptiveMpcComponent : public fw::Component {
   bool frozen_ = false;
   double frozen_since_ = 0.0;  // when the safe episode that froze the core began
   bool was_safe_ = false;
+  double round_trip_ = 0.0;  // d of the newest slave sample's measurement
+  double rt_stamp_ = -1.0;   // that sample's stamp
   // What the core last computed: a frozen controller publishes and records it (inactive)
   // rather than zeros, which read as a delay and theta dropping to 0.
   ControllerTelemetry last_;

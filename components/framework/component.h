@@ -50,6 +50,11 @@ class Component {
   virtual void step(const Tick& tick) = 0;
   // A restarted process: continue from what the dead one recorded. Default: start afresh.
   virtual void resume(const RecordedState& /*last*/) {}
+  // The round trip of the link this component looks across, as it knows it now [s]; 0 when it
+  // knows none. Its liveness watches allow that much silence (framework/safety.h, AgeBound):
+  // a controller returns what it measures, a device what its controller's commands carry.
+  // Read once a tick, before the step: no allocation, no logging.
+  virtual double link_round_trip_s() const { return 0.0; }
   virtual Counters counters() const { return {}; }
   virtual Diagnostics diagnose() const { return {}; }
 };

@@ -34,7 +34,11 @@ struct Arrival {
 // one through a relay channel, to that plus the spread of the channel's delay over the run
 // (its largest minus its smallest value): when the delay rises by D, nothing arrives for D,
 // and that is the network the controller is built for, not a dead producer. A dead producer
-// is seen on a direct watch (InputPolicy::watch) within dds.max_input_age_s.
+// is seen on a direct watch (InputPolicy::watch). A watch allows silence up to the link's
+// round trip as its consumer knows it (Component::link_round_trip_s), within
+// [dds.max_input_age_s, dds.max_input_age_cap_s]: a stall shorter than the round trip is what
+// the controller already lives with as delay, and the cap bounds how long a dead peer goes
+// unnoticed whatever a command claims.
 struct InputPolicy {
   static constexpr double kNever = std::numeric_limits<double>::infinity();
   static constexpr double kDeployment = -1.0;
@@ -48,15 +52,18 @@ struct InputPolicy {
   bool value_used = true;
 
   // Keep the newest sample, however old: no safety role (a source's law).
-  static InputPolicy hold() { return {}; }
+  static constexpr InputPolicy hold() { return {}; }
   // The deployment's input age bound; stale or a producer in safe mode means safe mode.
-  static InputPolicy guard() { return {kDeployment, true, true, true}; }
+  static constexpr InputPolicy guard() { return {kDeployment, true, true, true}; }
   // Only that the producer is alive (its value unused): stale means safe mode.
-  static InputPolicy watch() { return {kDeployment, true, false, false}; }
+  static constexpr InputPolicy watch() { return {kDeployment, true, false, false}; }
   // A measurement a controller acts on: stale means safe mode, the producer's safe mode does
   // not. A producer goes safe when this consumer's commands stop (or are flagged safe), so
   // following its flag would keep both in safe mode for good after any outage.
   static constexpr InputPolicy measurement() { return {kDeployment, true, false, true}; }
+
+  // A liveness watch: stale means safe mode, and nothing else about its producer matters.
+  constexpr bool is_watch() const { return safe_when_stale && !safe_with_producer && !value_used; }
 };
 
 class InputPort {

@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -14,6 +15,19 @@
 #include "framework/port.h"
 
 namespace tether::fw {
+
+// An input's staleness bound as the host resolved it. A liveness watch across a link
+// (InputPolicy::watch with the deployment's bound) follows the link's round trip: silence up to
+// that round trip, never less than base_s nor more than follow_cap_s, is what the link already
+// imposes and not a dead peer. Every other input keeps base_s (follow_cap_s 0).
+struct AgeBound {
+  double base_s = InputPolicy::kNever;
+  double follow_cap_s = 0.0;
+  double at(double round_trip_s) const {
+    const double rt = round_trip_s > 0.0 ? std::min(round_trip_s, follow_cap_s) : 0.0;
+    return std::max(base_s, rt);
+  }
+};
 
 // What the host saw of one input this tick, beyond the port's own data.
 struct InputCondition {
@@ -24,15 +38,16 @@ struct InputCondition {
 
 class Safety {
  public:
-  // `max_age_s[i]`: input i's bound, as the host resolved it (framework/port.h, kDeployment).
-  Safety(const std::vector<std::unique_ptr<InputPort>>& inputs,
-         const std::vector<double>& max_age_s, double period_s,
-         std::shared_ptr<spdlog::logger> log);
+  // `bounds[i]`: input i's bound, as the host resolved it (framework/port.h, kDeployment).
+  Safety(const std::vector<std::unique_ptr<InputPort>>& inputs, const std::vector<AgeBound>& bounds,
+         double period_s, std::shared_ptr<spdlog::logger> log);
 
   // After the inputs of tick t were delivered. `own` is the host's own reason (divergence),
-  // or nullptr. On the run's final tick no new episode starts: the others are finishing.
-  // Allocation-free; logs only on a transition.
-  bool update(double t, const InputCondition* conditions, const char* own, bool final_tick);
+  // or nullptr. `round_trip_s`: the link's round trip as the component last knew it
+  // (Component::link_round_trip_s), which the watches follow. On the run's final tick no new
+  // episode starts: the others are finishing. Allocation-free; logs only on a transition.
+  bool update(double t, const InputCondition* conditions, const char* own, bool final_tick,
+              double round_trip_s = 0.0);
 
   bool safe() const { return safe_; }
   double safe_for_s(double t) const { return safe_ ? t - since_ : 0.0; }
@@ -46,14 +61,14 @@ class Safety {
  private:
   struct Guard {
     const InputPort* port = nullptr;
-    double max_age_s = InputPolicy::kNever;
+    AgeBound bound;
     bool seen = false;
     double age_s = 0.0;
     double max_seen_s = 0.0;
     // Reasons, written once at configuration time (the loop only points at them).
     std::string stale, producer, lost, late;
   };
-  const char* check(const Guard& g, const InputCondition& c) const;
+  const char* check(const Guard& g, const InputCondition& c, double round_trip_s) const;
 
   std::vector<Guard> inputs_;
   double period_s_;

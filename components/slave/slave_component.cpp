@@ -35,6 +35,7 @@ class SlaveComponent final : public fw::Component {
   void resume(const fw::RecordedState& last) override {
     device_.resume({last.at("x", 0.0), last.at("v", 0.0)}, last.t);
   }
+  double link_round_trip_s() const override { return ports_.round_trip_s(); }
   fw::Counters counters() const override { return ports_.counters(); }
 
  private:

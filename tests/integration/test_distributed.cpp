@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "framework/safety.h"
 #include "model/delay_profile.h"
 #include "model/device_dynamics.h"
 #include "model/known_delay.h"
@@ -396,6 +397,20 @@ class Kill : public ::testing::Test {
     }
     return std::nan("");
   }
+  // The bound the controller's watches applied at the kill: its measured round trip just
+  // before it, within [dds.max_input_age_s, dds.max_input_age_cap_s] (framework/safety.h).
+  double watch_bound_at_kill() {
+    const std::string f = (dir_ / "run/controller.csv").string();
+    const auto t = test::csv_column(f, "t");
+    const auto d = test::csv_column(f, "d");
+    double rt = 0.0;
+    for (std::size_t i = 0; i < t.size() && t[i] < kill_s_ - 1e-3; ++i) rt = d[i];
+    return fw::AgeBound{0.006, 0.03}.at(rt);
+  }
+  // Safe mode comes on the tick after the bound is exceeded, which the controller (phase 0.5)
+  // and a device that reads its flag see within a period more; the rest is the kill's own
+  // stamp. The same 4 ms over the bound as the 10 ms of a fixed 6 ms bound.
+  static constexpr double kDetectSlack_s = 0.004;
   // When the restarted `component` recorded its first row: the first row after the kill that
   // follows a gap of more than 5 periods (its dead incarnation's last row is before the gap).
   double rejoined(const std::string& component) {
@@ -441,7 +456,9 @@ class Kill : public ::testing::Test {
   std::string summary_;
 };
 
-TEST_F(Kill, SlaveKilledPutsControllerAndMasterInSafeModeWithinTenMsAndRestartResumes) {
+// Within the watch's bound: at this kill (1.5 s, a round trip of about 11 ms) the measured
+// round trip; at one below 6 ms, within 10 ms as a fixed bound gave.
+TEST_F(Kill, SlaveKilledPutsControllerAndMasterInSafeModeWithinTheWatchBoundAndRestartResumes) {
   kill_slave(true, kDomainKillRestart);
   ASSERT_EQ(exit_code_, 0) << output_;
   EXPECT_EQ(json_number(summary_, "restarts", "slave"), 1) << summary_;
@@ -452,8 +469,9 @@ TEST_F(Kill, SlaveKilledPutsControllerAndMasterInSafeModeWithinTenMsAndRestartRe
   const double mst = first_safe("master", 0.0);
   ASSERT_TRUE(std::isfinite(ctl)) << "controller never entered safe mode";
   ASSERT_TRUE(std::isfinite(mst)) << "master never entered safe mode";
-  EXPECT_LE(ctl - kill_s_, 0.010);
-  EXPECT_LE(mst - kill_s_, 0.010);
+  const double bound = watch_bound_at_kill();
+  EXPECT_LE(ctl - kill_s_, bound + kDetectSlack_s) << "bound " << bound;
+  EXPECT_LE(mst - kill_s_, bound + kDetectSlack_s) << "bound " << bound;
   EXPECT_GE(json_number(summary_, "safe_episodes", "controller"), 1);
   // Data flows again from the restarted slave: both leave safe mode by themselves.
   const double back = rejoined("slave");
@@ -477,7 +495,7 @@ TEST_F(Kill, SlaveKilledWithoutRestartFailsTheRunAndSaysWhich) {
     EXPECT_FALSE(test::alive(static_cast<pid_t>(json_number(summary_, "pid", c)))) << c;
   }
   TETHER_SKIP_IF_OVERLOADED(summary_);  // the bound below is in periods of a 1 kHz loop
-  EXPECT_LE(ctl - kill_s_, 0.010);
+  EXPECT_LE(ctl - kill_s_, watch_bound_at_kill() + kDetectSlack_s);
 }
 
 // The 1-hour soak's failure: a master killed in contact came back 53 m away, having integrated
@@ -512,6 +530,15 @@ TEST_F(Kill, MasterKilledInContactResumesWhereTheOutagesPhysicsTookIt) {
     if (st[i] <= t_last) fe_at_kill = sf[i];
   }
   ASSERT_GT(fe_at_kill, 0.5) << "the scenario must be in contact when the master dies";
+  // At 3 s the round trip is about 41 ms: the controller's watch allows the cap, 30 ms, and
+  // sees the dead master then, not at the 6 ms floor. (Low side: 5 ms for the kill's stamp,
+  // taken after the kill by a process of normal priority.)
+  const double bound = watch_bound_at_kill();
+  EXPECT_EQ(bound, 0.03);
+  const double ctl = first_safe("controller", 0.5e-3);
+  ASSERT_TRUE(std::isfinite(ctl)) << "controller never entered safe mode";
+  EXPECT_GE(ctl - kill_s_, bound - 0.005);
+  EXPECT_LE(ctl - kill_s_, bound + kDetectSlack_s);
   // The outage's physics, independently: the master with the arm, no rendered force, the
   // hand's 2 N, RK4 at the device's sub-step from the last recorded row.
   const model::MasterArmDynamics dyn{{1.0, 1.0, 0.0}, {0.35, 5.0, 5.0}};

@@ -33,6 +33,9 @@ struct DdsSettings {
   double discovery_timeout_s = 10.0;
   // Safety: an input older than this puts the affected side in safe mode.
   double max_input_age_s = 0.006;
+  // A liveness watch across the link allows silence up to the link's measured round trip, but
+  // never more than this (dVRK's watchdog is 30 ms); at or below max_input_age_s it is off.
+  double max_input_age_cap_s = 0.03;
   // A missed deadline (about 3 periods of silence) as a safe-mode trigger of its own. Off by
   // default: on this 2-core VM a 3 ms scheduling stall of a producer is not rare, and a safe
   // episode in contact costs more tracking than the stall; the input-age bound decides.

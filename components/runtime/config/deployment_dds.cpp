@@ -98,6 +98,12 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir, bool ho
     if (!(s.discovery_timeout_s > 0)) m.fail("discovery_timeout_s", "must be > 0");
     s.max_input_age_s = m.number_or("max_input_age_s", s.max_input_age_s);
     if (!(s.max_input_age_s > 0)) m.fail("max_input_age_s", "must be > 0");
+    s.max_input_age_cap_s = m.number_or("max_input_age_cap_s", s.max_input_age_cap_s);
+    if (!(s.max_input_age_cap_s >= 0 && s.max_input_age_cap_s <= 1.0)) {
+      m.fail("max_input_age_cap_s",
+             "must be within [0, 1] s, 0 for watches that do not follow (got " +
+                 to_text(s.max_input_age_cap_s) + ")");
+    }
     s.safe_on_deadline = m.boolean_or("safe_on_deadline", s.safe_on_deadline);
     for (const char* k : {"relay_rate_hz", "controller_phase"}) {
       if (graph_form && m.has(k)) {

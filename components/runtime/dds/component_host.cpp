@@ -163,7 +163,8 @@ void ComponentHost::read_inputs(double t) {
 void ComponentHost::tick(long k, double t) {
   read_inputs(t);
   const bool last = k >= ticks();
-  const bool safe = safety_.update(t, conditions_.data(), diverged_ ? kDiverged : nullptr, last);
+  const bool safe = safety_.update(t, conditions_.data(), diverged_ ? kDiverged : nullptr, last,
+                                   component_.link_round_trip_s());
   component_.step(fw::Tick{k, t, safe, safety_.safe_for_s(t), last});
   // Recorded before anything leaves: a kill between the two then never loses the row of a
   // sample its consumers got.
@@ -209,7 +210,8 @@ bool ComponentHost::lockstep_tick(long k, double t) {
     conditions_[i].producer_safe = in.port->has_data() && in.port->newest_header().safe;
   }
   const bool last = k >= ticks();
-  const bool safe = safety_.update(t, conditions_.data(), diverged_ ? kDiverged : nullptr, last);
+  const bool safe = safety_.update(t, conditions_.data(), diverged_ ? kDiverged : nullptr, last,
+                                   component_.link_round_trip_s());
   component_.step(fw::Tick{k, t, safe, safety_.safe_for_s(t), last});
   record(k, t);
   if (!write_outputs(k, fw::SampleHeader{k, safe, t})) return false;

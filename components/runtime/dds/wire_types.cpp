@@ -60,6 +60,7 @@ void to_wire(const CommandSample& c, tether_msgs::Command& w) {
   w.sent_at(c.sent_at);
   w.f_cs(c.f_cs);
   w.f_cm(c.f_cm);
+  w.round_trip(c.round_trip);
 }
 
 void from_wire(const tether_msgs::Command& w, CommandSample& c) {
@@ -67,6 +68,7 @@ void from_wire(const tether_msgs::Command& w, CommandSample& c) {
   c.sent_at = w.sent_at();
   c.f_cs = w.f_cs();
   c.f_cm = w.f_cm();
+  c.round_trip = w.round_trip();
 }
 
 void to_wire(const OperatorSample& s, tether_msgs::OperatorForce& w) {

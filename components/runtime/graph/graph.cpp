@@ -203,18 +203,20 @@ double Graph::channel_spread(const GraphEdge& e) const {
   return x.max_value - x.min_value;
 }
 
-std::vector<double> Graph::input_max_ages(std::size_t node) const {
+std::vector<fw::AgeBound> Graph::input_max_ages(std::size_t node) const {
   const auto& inputs = nodes_[node].setup->inputs();
-  std::vector<double> out;
+  std::vector<fw::AgeBound> out;
   for (const auto& in : inputs) {
-    double age = in->policy().max_age_s;
-    if (age == fw::InputPolicy::kDeployment) {
-      age = d_.dds.max_input_age_s;
+    const fw::InputPolicy& p = in->policy();
+    fw::AgeBound b{p.max_age_s, 0.0};
+    if (p.max_age_s == fw::InputPolicy::kDeployment) {
+      b.base_s = d_.dds.max_input_age_s;
       for (const GraphEdge& e : edges_) {
-        if (e.in == in.get()) age += channel_spread(e);
+        if (e.in == in.get()) b.base_s += channel_spread(e);
       }
+      if (p.is_watch()) b.follow_cap_s = d_.dds.max_input_age_cap_s;
     }
-    out.push_back(age);
+    out.push_back(b);
   }
   return out;
 }

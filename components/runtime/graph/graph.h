@@ -17,6 +17,7 @@
 #include "framework/channel_host.h"
 #include "framework/component.h"
 #include "framework/registry.h"
+#include "framework/safety.h"
 #include "framework/setup.h"
 #include "runtime/config/deployment.h"
 
@@ -63,8 +64,9 @@ class Graph {
   const std::string& output_topic(std::size_t node, const std::string& port) const;
   // The instance whose output a sample reaching `edge`'s consumer was first written by.
   std::size_t origin(const GraphEdge& e) const { return e.from; }
-  // The staleness bound of each input of `node`, resolved (framework/port.h, kDeployment).
-  std::vector<double> input_max_ages(std::size_t node) const;
+  // The staleness bound of each input of `node`, resolved (framework/port.h, kDeployment;
+  // framework/safety.h, AgeBound).
+  std::vector<fw::AgeBound> input_max_ages(std::size_t node) const;
   // The spread of a channel's delay over the run: its largest minus its smallest value.
   double channel_spread(const GraphEdge& e) const;
   const Deployment& deployment() const { return d_; }

@@ -73,6 +73,11 @@ std::string policy_text(const fw::InputPolicy& p) {
                               ? "dds.max_input_age_s"
                               : num(p.max_age_s * 1e3) + " ms";
   const char* kind = p.safe_with_producer ? "guard" : p.value_used ? "measurement" : "watch";
+  if (p.is_watch() && p.max_age_s == fw::InputPolicy::kDeployment) {
+    return std::string(kind) +
+           ", stale after the link's round trip within [dds.max_input_age_s, "
+           "dds.max_input_age_cap_s]";
+  }
   return std::string(kind) + ", stale after " + age;
 }
 

@@ -153,7 +153,8 @@ void LockstepExecutor::step_node(std::size_t n, long k, double t, bool last) {
     const std::size_t o = origins_[n][i];
     conditions_[n][i].producer_safe = o != GraphEdge::kNone && safety_[o]->safe();
   }
-  const bool safe = safety_[n]->update(t, conditions_[n].data(), nullptr, last);
+  const bool safe = safety_[n]->update(t, conditions_[n].data(), nullptr, last,
+                                       node.component->link_round_trip_s());
   node.component->step(fw::Tick{k, t, safe, safety_[n]->safe_for_s(t), last});
   const fw::SampleHeader h{k, safe, t};
   if (state_[n] != State::kMuted) {

@@ -188,7 +188,7 @@ std::vector<FaultOutcome> fault_outcomes(const SoakSpec& spec, const FiredFaults
     else if (ongoing || o.recovery_s > f.recover_within_s)
       o.note = "did not recover within the bound";
     else if (!o.engaged)
-      o.note = "no input grew older than dds.max_input_age_s: no safe mode needed";
+      o.note = "no input grew older than its bound: no safe mode needed";
     const auto from = static_cast<std::size_t>(std::max(0.0, o.fired_at_s / period));
     const auto to =
         std::min(n, static_cast<std::size_t>((std::max(end, o.recovered_at_s) + 0.1) / period));

@@ -84,13 +84,14 @@ double channel_bound(const runtime::Deployment& d, const RelayFault& r, const st
 }
 
 // Whether the fault must put some component into safe mode: it does when it leaves an input
-// older than its bound (dds.max_input_age_s on a direct connection; plus the channel's own
-// delay spread through a relay).
+// older than its bound (dds.max_input_age_s on a direct connection, or up to
+// dds.max_input_age_cap_s on a watch that follows the round trip; plus the channel's own delay
+// spread through a relay).
 bool default_expect_safe(const SoakFault& f, const runtime::Deployment& d,
                          const std::string& relay) {
   const bool guarded = soak::guarded(d, f.component);
-  const double max_age =
-      f.site == FaultSite::kRelay ? channel_bound(d, f.relay, relay) : d.dds.max_input_age_s;
+  const double direct = std::max(d.dds.max_input_age_s, d.dds.max_input_age_cap_s);
+  const double max_age = f.site == FaultSite::kRelay ? channel_bound(d, f.relay, relay) : direct;
   switch (f.site) {
     case FaultSite::kKill:
       return guarded;
