@@ -45,7 +45,7 @@ Safety::Safety(const std::vector<std::unique_ptr<InputPort>>& inputs,
 
 const char* Safety::check(const Guard& g, const InputCondition& c, double round_trip_s) const {
   const InputPolicy& pol = g.port->policy();
-  if (pol.safe_when_stale && g.seen && g.age_s > g.bound.at(round_trip_s) + kRounding_s) {
+  if (pol.safe_when_stale && g.seen && g.listened_s > g.bound.at(round_trip_s) + kRounding_s) {
     return g.stale.c_str();
   }
   if (pol.safe_with_producer && c.producer_safe) return g.producer.c_str();
@@ -55,15 +55,17 @@ const char* Safety::check(const Guard& g, const InputCondition& c, double round_
 }
 
 bool Safety::update(double t, const InputCondition* conditions, const char* own, bool final_tick,
-                    double round_trip_s) {
+                    double round_trip_s, bool on_time) {
   const char* why = nullptr;
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
     Guard& g = inputs_[i];
     if (g.port->fresh()) {
       g.seen = true;
       g.age_s = 0.0;
+      g.listened_s = 0.0;
     } else if (g.seen) {
       g.age_s += period_s_;
+      if (on_time) g.listened_s += period_s_;
     }
     if (g.seen && g.age_s > g.max_seen_s) g.max_seen_s = g.age_s;
     if (!why) why = check(g, conditions ? conditions[i] : InputCondition{}, round_trip_s);

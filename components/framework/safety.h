@@ -44,10 +44,16 @@ class Safety {
 
   // After the inputs of tick t were delivered. `own` is the host's own reason (divergence),
   // or nullptr. `round_trip_s`: the link's round trip as the component last knew it
-  // (Component::link_round_trip_s), which the watches follow. On the run's final tick no new
-  // episode starts: the others are finishing. Allocation-free; logs only on a transition.
+  // (Component::link_round_trip_s), which the watches follow. `on_time`: this tick began
+  // within a period of its deadline. A tick that did not is the consumer catching up after it
+  // was itself held off the CPU: the silence it finds then overlaps its own absence and says
+  // nothing of the producer, so it does not count toward staleness (it does toward the
+  // recorded age). A producer dead while the consumer keeps its schedule is seen as before;
+  // one dead while the consumer never does is seen by lost liveliness. On the run's final tick
+  // no new episode starts: the others are finishing. Allocation-free; logs only on a
+  // transition.
   bool update(double t, const InputCondition* conditions, const char* own, bool final_tick,
-              double round_trip_s = 0.0);
+              double round_trip_s = 0.0, bool on_time = true);
 
   bool safe() const { return safe_; }
   double safe_for_s(double t) const { return safe_ ? t - since_ : 0.0; }
@@ -63,7 +69,8 @@ class Safety {
     const InputPort* port = nullptr;
     AgeBound bound;
     bool seen = false;
-    double age_s = 0.0;
+    double age_s = 0.0;       // since the newest sample came
+    double listened_s = 0.0;  // of that, on ticks that began on time: what staleness counts
     double max_seen_s = 0.0;
     // Reasons, written once at configuration time (the loop only points at them).
     std::string stale, producer, lost, late;

@@ -31,6 +31,7 @@ constexpr int kDomainKill = 44;
 constexpr int kDomainDiverge = 45;  // and the next two
 constexpr int kDomainKillMaster = 48;
 constexpr int kDomainKillTwice = 50;
+constexpr int kDomainFreeze = 212;
 
 std::string paper_yaml() {
   return test::source_path("deployment/paper.yaml");
@@ -554,6 +555,43 @@ TEST_F(Kill, MasterKilledInContactResumesWhereTheOutagesPhysicsTookIt) {
   EXPECT_LE(back - kill_s_, kRestartBound_s);
   EXPECT_TRUE(recovered("controller", back, kRecoveryBound_s));
   EXPECT_TRUE(recovered("slave", back, kRecoveryBound_s));
+}
+
+// The whole machine held off the CPU for 50 ms (every process of the run stopped at once, as
+// when a host takes the CPU from its VM): longer than any watch allows, but every consumer was
+// absent too, and the silence it finds while catching up says nothing of its producers. No
+// safe episode; the loops' missed periods show the freeze was there.
+TEST_F(Kill, EveryProcessStoppedAtOnceIsNoSafeEpisode) {
+  dir_ = temp_dir("freeze");
+  test::Tether run({"run", paper_yaml(), "--quiet", "--out", (dir_ / "run").string(), "--set",
+                    "dds.participant_profile=loopback_udp", "--set",
+                    "dds.domain=" + std::to_string(kDomainFreeze), "--set", "duration_s=4"});
+  ASSERT_TRUE(run.wait_for("from epoch ", 60)) << run.output();
+  ASSERT_TRUE(run.wait_for("\n", 5));
+  const auto at = run.output().find("from epoch ");
+  const std::int64_t epoch = std::stoll(run.output().substr(at + 11));
+  const auto all = test::children_matching(run.pid(), "component ");
+  ASSERT_EQ(all.size(), 6u);
+  // At 2 s (a round trip of 19 ms: the watches allow 19 ms), in free motion.
+  const std::int64_t at_ns = epoch + 2'000'000'000LL;
+  timespec ts{at_ns / 1'000'000'000, at_ns % 1'000'000'000};
+  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+  for (pid_t p : all) ::kill(p, SIGSTOP);
+  const std::int64_t resume_ns = test::monotonic_ns() + 50'000'000LL;
+  timespec rs{resume_ns / 1'000'000'000, resume_ns % 1'000'000'000};
+  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &rs, nullptr);
+  for (pid_t p : all) ::kill(p, SIGCONT);
+  exit_code_ = run.wait_exit(60);
+  summary_ = test::read_text((dir_ / "run/summary.json").string());
+  ASSERT_EQ(exit_code_, 0) << run.output();
+  // The freeze was there: each loop woke up to 50 ms late and caught up, a missed period a
+  // tick until it had (how old its inputs grew depends on who caught up first).
+  for (const char* c : {"master", "slave", "controller"}) {
+    EXPECT_GE(json_number(summary_, "loop_missed_periods", c), 40) << c << ": " << summary_;
+  }
+  for (const char* c : {"operator", "master", "slave", "environment", "controller", "relay"}) {
+    EXPECT_EQ(json_number(summary_, "safe_episodes", c), 0) << c << ": " << summary_;
+  }
 }
 
 // A component killed -9 twice in one run loses nothing it produced: every row it recorded

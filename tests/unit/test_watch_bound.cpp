@@ -3,7 +3,8 @@
 // Every other input keeps its fixed bound. Checked on the port layer's Safety itself, on how
 // the graph resolves the bounds of the paper's deployment, on the deployment key, and end to
 // end in the lockstep simulator: a muted slave is seen by the controller's watch after the
-// bound its measured round trip gives, at a short and at a long round trip.
+// bound its measured round trip gives, at a short and at a long round trip. Silence the
+// consumer finds while catching up after it was itself held off the CPU does not count.
 #include <gtest/gtest.h>
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
@@ -39,10 +40,11 @@ class WatchBound : public ::testing::Test {
     return static_cast<fw::In<DeviceSample>&>(*inputs_[i]);
   }
 
-  // Both inputs get a sample at tick 0, then `input` (or neither) stays silent. Returns how
-  // long the silence lasted when the component went safe (ms), or -1 if it never did in 0.2 s.
+  // Both inputs get a sample at tick 0, then `input` (or neither) stays silent; ticks 1 to
+  // `late_until` begin late (a catch-up). Returns how long the silence lasted when the
+  // component went safe (ms), or -1 if it never did in 0.2 s; `age_ms` the recorded age then.
   double silent_until_safe(const std::vector<fw::AgeBound>& bounds, double round_trip,
-                           std::size_t input) {
+                           std::size_t input, long late_until = 0, double* age_ms = nullptr) {
     fw::Safety safety(inputs_, bounds, kPeriod, quiet());
     for (auto& i : inputs_) i->forget();
     for (long k = 0; k <= 200; ++k) {
@@ -51,7 +53,11 @@ class WatchBound : public ::testing::Test {
         in(i).begin_tick(t);
         if (k == 0 || i != input) in(i).deliver(DeviceSample{t}, fw::SampleHeader{k, false, t});
       }
-      if (safety.update(t, nullptr, nullptr, false, round_trip)) return std::round(t * 1e3);
+      const bool on_time = k > late_until;
+      if (safety.update(t, nullptr, nullptr, false, round_trip, on_time)) {
+        if (age_ms) *age_ms = std::round(safety.age_s(input) * 1e3);
+        return std::round(t * 1e3);
+      }
     }
     return -1.0;
   }
@@ -74,6 +80,17 @@ TEST_F(WatchBound, FollowsTheRoundTripBetweenTheFloorAndTheCap) {
 
 TEST_F(WatchBound, AGuardedInputKeepsItsBoundWhateverTheRoundTrip) {
   EXPECT_EQ(silent_until_safe(kPaperBounds, 0.2, 1), 7);
+}
+
+// A consumer held off the CPU finds every input silent when it runs again; that silence
+// overlaps its own absence. It counts toward staleness only from its first tick on time.
+TEST_F(WatchBound, SilenceWhileTheConsumerWasLateDoesNotCount) {
+  double age = 0.0;
+  EXPECT_EQ(silent_until_safe(kPaperBounds, 0.0, 1, 20, &age), 27);  // 20 late, then 7 on time
+  EXPECT_EQ(age, 27);  // the recorded age is the silence, all of it
+  EXPECT_EQ(silent_until_safe(kPaperBounds, 0.2, 0, 40), 71);  // the watch: 40 late, then 31
+  EXPECT_EQ(silent_until_safe(kPaperBounds, 0.0, 1, 0, &age), 7);
+  EXPECT_EQ(age, 7);
 }
 
 TEST_F(WatchBound, ACapAtOrBelowTheFloorLeavesTheFloor) {

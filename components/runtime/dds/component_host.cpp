@@ -164,7 +164,7 @@ void ComponentHost::tick(long k, double t) {
   read_inputs(t);
   const bool last = k >= ticks();
   const bool safe = safety_.update(t, conditions_.data(), diverged_ ? kDiverged : nullptr, last,
-                                   component_.link_round_trip_s());
+                                   component_.link_round_trip_s(), tick_on_time_);
   component_.step(fw::Tick{k, t, safe, safety_.safe_for_s(t), last});
   // Recorded before anything leaves: a kill between the two then never loses the row of a
   // sample its consumers got.

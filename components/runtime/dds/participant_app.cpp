@@ -259,7 +259,7 @@ void ParticipantApp::loop() {
   }
   bool was_safe = false;
   for (; k <= n && !stop_.load(); ++k) {
-    loop.wait(k);
+    tick_on_time_ = loop.wait(k) <= period_ns;
     const double t = static_cast<double>(k) * period_s();
     tick(k, t);
     const bool safe = is_safe();

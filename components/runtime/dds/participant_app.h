@@ -110,6 +110,9 @@ class ParticipantApp {
   std::uint64_t liveliness_lost_ = 0;
   std::uint64_t safe_episodes_ = 0;
   double max_input_age_s_ = 0.0;
+  // Whether the tick being run began within a period of its deadline (not a catch-up after
+  // this process was held off the CPU): fw::Safety::update's on_time.
+  bool tick_on_time_ = true;
 
  private:
   bool wait_for_start(std::int64_t& epoch_ns);
