@@ -274,7 +274,11 @@ void ParticipantApp::loop() {
 }
 
 void ParticipantApp::write_stats(long k) {
-  // The derived host first: it writes its table and adds its readers' counts to ours.
+  // The readers' counts as the loop ended: writing the table takes tens of ms, while the
+  // producers stop and every reader then counts a missed deadline each period.
+  nlohmann::ordered_json dm = nlohmann::ordered_json::object();
+  for (const auto& [topic, status] : reader_registry()) dm[topic] = status->deadline_misses.load();
+  // The derived host next: it writes its table and adds its readers' counts to ours.
   nlohmann::ordered_json own;
   finish(run_dir_ + "/" + name_ + ".csv", own);
   nlohmann::ordered_json js;
@@ -301,9 +305,7 @@ void ParticipantApp::write_stats(long k) {
                 {"min_s", t->n ? t->min_s : 0.0},
                 {"mean_s", t->n ? t->sum_s / static_cast<double>(t->n) : 0.0}};
   }
-  nlohmann::ordered_json& dm = js["topic_deadline_misses"];
-  dm = nlohmann::ordered_json::object();
-  for (const auto& [topic, status] : reader_registry()) dm[topic] = status->deadline_misses.load();
+  js["topic_deadline_misses"] = std::move(dm);
   for (const auto& [key, value] : own.items()) js[key] = value;
   std::ofstream(run_dir_ + "/" + name_ + ".json") << js.dump(2) << "\n";
 }
