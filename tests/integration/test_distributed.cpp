@@ -38,7 +38,7 @@ std::string paper_yaml() {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path p =
+  fs::path p =
       fs::path(::testing::TempDir()) / ("tether-it-" + std::to_string(getpid()) + "-" + name);
   fs::remove_all(p);
   fs::create_directories(p);
