@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "support/process.h"
 
@@ -37,6 +40,28 @@ std::vector<nlohmann::json> faults_of(const std::string& report, const std::stri
     if (f["kind"] == kind) out.push_back(f);
   }
   return out;
+}
+
+// Rewrites, in the CSV at `path`, every value of the columns `pick` selects with `value`.
+template <class Pick, class Value>
+void rewrite_columns(const fs::path& path, Pick pick, Value value) {
+  std::ifstream in(path);
+  std::string header, line, text;
+  std::getline(in, header);
+  std::vector<bool> picked;
+  std::stringstream h(header);
+  for (std::string col; std::getline(h, col, ',');) picked.push_back(pick(col));
+  text = header + "\n";
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::size_t i = 0;
+    for (std::string v; std::getline(row, v, ','); ++i) {
+      text += (i ? "," : "") + (i < picked.size() && picked[i] ? value(v) : v);
+    }
+    text += "\n";
+  }
+  in.close();
+  std::ofstream(path, std::ios::trunc) << text;
 }
 
 class SoakCheck : public ::testing::Test {
@@ -99,18 +124,31 @@ TEST_F(SoakCheck, TrackingBoundBelowTheRunFailsNamingIt) {
       << r;
 }
 
+// The input age is in whole periods, and a run whose delayed inputs are fresh at more than 99 %
+// of its ticks measures a p99 of 0, below which no bound exists. So the age is checked on a
+// copy of the folder whose master received each command 3 ms late: the worst input per tick
+// is then at least 3 ms old, at every tick.
 TEST_F(SoakCheck, InputAgeAndCpuBoundsBelowTheRunFailNamingBoth) {
-  const double age = measured(report_, "input_age_p99_ms");
   const double cpu = measured(report_, "cpu_cores");
-  ASSERT_GT(age, 0.0);
   ASSERT_GT(cpu, 0.0);
+  const fs::path copy = out_.string() + "-folder";
+  fs::remove_all(copy);
+  fs::copy(TETHER_SOAK_CI_DIR, copy, fs::copy_options::recursive);
+  rewrite_columns(
+      copy / "run/master.csv", [](const std::string& c) { return c == "age_command_ms"; },
+      [](const std::string& v) { return std::to_string(std::max(3.0, std::atof(v.c_str()))); });
+  std::string out;
+  EXPECT_EQ(check({}, out, copy.string()), 0) << out;
+  const double age =
+      measured(test::read_text((out_ / "soak-report.json").string()), "input_age_p99_ms");
+  ASSERT_GE(age, 3.0);
   std::ostringstream a, c;
   a << "constraints.input_age_p99_ms=" << age * 0.5;
   c << "constraints.cpu_cores=" << cpu * 0.5;
-  std::string out;
-  EXPECT_EQ(check({a.str(), c.str()}, out), 1) << out;
+  EXPECT_EQ(check({a.str(), c.str()}, out, copy.string()), 1) << out;
   EXPECT_NE(out.find("error: soak failed: input_age_p99_ms, cpu_cores"), std::string::npos) << out;
   EXPECT_NE(out.find("FAIL  input_age_p99_ms"), std::string::npos) << out;
+  fs::remove_all(copy);
 }
 
 // The evidence of a relay fault is the relay's own counters: each of the run's relay faults
@@ -130,24 +168,16 @@ TEST_F(SoakCheck, ARelayFaultPassesOnlyWithTheRelaysCountersAsEvidence) {
   fs::remove_all(copy);
   fs::copy(TETHER_SOAK_CI_DIR, copy, fs::copy_options::recursive);
   const fs::path relay = copy / "run/relay.csv";
-  std::ifstream in(relay);
-  std::string header, line, text;
-  std::getline(in, header);
-  std::vector<bool> zero;
-  std::stringstream h(header);
-  for (std::string col; std::getline(h, col, ',');) zero.push_back(col.rfind("fault.", 0) == 0);
-  ASSERT_EQ(std::count(zero.begin(), zero.end(), true), 7) << header;
-  text = header + "\n";
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::size_t i = 0;
-    for (std::string v; std::getline(row, v, ','); ++i) {
-      text += (i ? "," : "") + (i < zero.size() && zero[i] ? std::string("0") : v);
-    }
-    text += "\n";
-  }
-  in.close();
-  std::ofstream(relay, std::ios::trunc) << text;
+  int zeroed = 0;
+  rewrite_columns(
+      relay,
+      [&zeroed](const std::string& c) {
+        const bool fault = c.rfind("fault.", 0) == 0;
+        zeroed += fault ? 1 : 0;
+        return fault;
+      },
+      [](const std::string&) { return std::string("0"); });
+  ASSERT_EQ(zeroed, 7);
   std::string out;
   EXPECT_EQ(check({}, out, copy.string()), 1) << out;
   const std::string r = test::read_text((out_ / "soak-report.json").string());
