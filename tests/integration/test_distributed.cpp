@@ -406,7 +406,8 @@ class Kill : public ::testing::Test {
     const auto d = test::csv_column(f, "d");
     double rt = 0.0;
     for (std::size_t i = 0; i < t.size() && t[i] < kill_s_ - 1e-3; ++i) rt = d[i];
-    return fw::AgeBound{0.006, 0.03}.at(rt);
+    const runtime::DdsSettings& dds = test::paper_deployment().dds;  // the runs keep its bounds
+    return fw::AgeBound{dds.max_input_age_s, dds.max_input_age_cap_s}.at(rt);
   }
   // Safe mode comes on the tick after the bound is exceeded, which the controller (phase 0.5)
   // and a device that reads its flag see within a period more; the rest is the kill's own
