@@ -89,7 +89,7 @@ set_tests_properties(cli.InstalledTether PROPERTIES TIMEOUT 120)
 
 # Multi-process tests on loopback. They run alone (RUN_SERIAL): six processes at 1 kHz each
 # need the two cores to themselves for the timing checks to mean anything.
-add_executable(tether-integration-tests integration/test_distributed.cpp
+add_executable(tether-integration-tests integration/test_distributed.cpp integration/test_kill.cpp
   integration/test_newest_only.cpp integration/test_forged_commands.cpp
   integration/test_relay_faults_run.cpp)
 set(tether_integration_suites DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun NewestOnly
