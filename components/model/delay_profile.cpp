@@ -62,6 +62,14 @@ double CosineDelay::rate(double t) const noexcept {
   return amplitude_ * omega_ * std::sin(omega_ * t + phase_rad_);
 }
 
+void CosineDelay::value_rate(double t, double& value_out, double& rate_out) const noexcept {
+  double sin_x = 0.0;
+  double cos_x = 0.0;
+  ::sincos(omega_ * t + phase_rad_, &sin_x, &cos_x);
+  value_out = mean_ - amplitude_ * cos_x;
+  rate_out = amplitude_ * omega_ * sin_x;
+}
+
 std::string CosineDelay::describe() const {
   return "cosine " + format(mean_) + " - " + format(amplitude_) + "*cos(2*pi*t/" +
          format(period_s_) + " + " + format(phase_rad_) + ") s";

@@ -18,7 +18,13 @@ class DelayProfile {
   virtual ~DelayProfile() = default;
   virtual double value(double t) const noexcept = 0;  // seconds, >= 0 expected
   virtual double rate(double t) const noexcept = 0;   // d tau / dt
-  virtual std::string describe() const = 0;           // human-readable, for logs/summary
+  // Both at one t, equal to value(t) and rate(t) bit for bit: the relay's arrival and the
+  // known delay's Newton steps need both at every iterate, and a profile may share the work.
+  virtual void value_rate(double t, double& value_out, double& rate_out) const noexcept {
+    value_out = value(t);
+    rate_out = rate(t);
+  }
+  virtual std::string describe() const = 0;  // human-readable, for logs/summary
   // P > 0 when value(t + P) = value(t) and rate(t + P) = rate(t) for every t; 0 when the
   // profile is not known to repeat. sample_extremes() then samples one period, not the run.
   virtual double period_s() const noexcept { return 0.0; }
@@ -45,6 +51,8 @@ class CosineDelay final : public DelayProfile {
   CosineDelay(double mean, double amplitude, double period_s, double phase_rad);
   double value(double t) const noexcept override;
   double rate(double t) const noexcept override;
+  // One sincos for both (glibc's sincos is its sin and cos, bit for bit).
+  void value_rate(double t, double& value_out, double& rate_out) const noexcept override;
   std::string describe() const override;
   double period_s() const noexcept override { return period_s_; }
 
@@ -111,6 +119,11 @@ class ScaledDelay final : public DelayProfile {
   ScaledDelay(std::shared_ptr<const DelayProfile> inner, double factor);
   double value(double t) const noexcept override { return factor_ * inner_->value(t); }
   double rate(double t) const noexcept override { return factor_ * inner_->rate(t); }
+  void value_rate(double t, double& value_out, double& rate_out) const noexcept override {
+    inner_->value_rate(t, value_out, rate_out);
+    value_out *= factor_;
+    rate_out *= factor_;
+  }
   std::string describe() const override;
   double period_s() const noexcept override { return inner_->period_s(); }
 

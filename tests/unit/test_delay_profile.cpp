@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -237,6 +239,40 @@ TEST(ScaledDelay, ScalesValueAndRate) {
 TEST(ScaledDelay, RejectsNullInnerOrNegativeFactor) {
   EXPECT_THROW(ScaledDelay(nullptr, 0.5), std::invalid_argument);
   EXPECT_THROW(ScaledDelay(std::make_shared<ConstantDelay>(0.2), -1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tether::model
+
+namespace tether::model {
+namespace {
+
+// value_rate() is what the relay's arrival and the known delay's Newton steps call: it must be
+// value() and rate() to the bit, or the simulator's recordings would change with it.
+void expect_value_rate_is_value_and_rate(const DelayProfile& d, double t0, double t1) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(t0, t1);
+  for (int i = 0; i < 200000; ++i) {
+    const double t = u(rng);
+    double v = 0.0, r = 0.0;
+    d.value_rate(t, v, r);
+    const double value = d.value(t);
+    ASSERT_EQ(std::memcmp(&v, &value, sizeof v), 0) << d.describe() << " at " << t;
+    const double rate = d.rate(t);
+    ASSERT_EQ(std::memcmp(&r, &rate, sizeof r), 0) << d.describe() << " at " << t;
+  }
+}
+
+TEST(DelayProfile, ValueRateIsValueAndRateBitForBit) {
+  auto paper = std::make_shared<CosineDelay>(0.1, 0.1, 20.0, 0.0);
+  expect_value_rate_is_value_and_rate(*paper, 0.0, 40.0);
+  expect_value_rate_is_value_and_rate(*paper, 0.0, 86400.0);  // a day of a soak
+  expect_value_rate_is_value_and_rate(CosineDelay(0.3, 0.25, 0.7, 1.3), -5.0, 1e6);
+  expect_value_rate_is_value_and_rate(ScaledDelay(paper, 0.5), 0.0, 40.0);
+  expect_value_rate_is_value_and_rate(ScaledDelay(paper, 0.37), 0.0, 3600.0);
+  expect_value_rate_is_value_and_rate(ConstantDelay(0.02), 0.0, 40.0);
+  expect_value_rate_is_value_and_rate(ExpressionDelay(Expression::compile("0.1+0.05*sin(3*t)")),
+                                      0.0, 40.0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "model/delay_profile.h"
@@ -64,6 +65,68 @@ TEST(KnownDelay, ArrivalSolvesTheArrivalIndexedDelay) {
     EXPECT_NEAR(a - tau.value(a), s, 1e-12);
     EXPECT_GE(a, s);
   }
+}
+
+}  // namespace
+}  // namespace tether::model
+
+namespace tether::model {
+namespace {
+
+// The forms q() and arrival() had before each profile was evaluated once per iterate (with
+// value_rate()): the simulator's recordings depend on their results to the bit.
+double reference_q(const KnownDelay& kd, double s) {
+  double x = s + kd.tau1().value(s) + kd.tau2().value(s);
+  for (int i = 0; i < 30; ++i) {
+    const double f = kd.m(x) - s;
+    if (std::abs(f) < 1e-14) break;
+    const double df = kd.mdot(x);
+    if (!(df > 0.0)) break;
+    x -= f / df;
+  }
+  return x;
+}
+
+double reference_arrival(const DelayProfile& tau, double s) {
+  double lo = s;
+  double a = s + tau.value(s);
+  double hi = a;
+  for (int i = 0; i < 60 && hi - tau.value(hi) - s < 0.0; ++i) hi = s + tau.value(hi) + 1e-3;
+  for (int i = 0; i < 50; ++i) {
+    const double g = a - tau.value(a) - s;
+    if (std::abs(g) < 1e-13) return a;
+    if (g < 0.0)
+      lo = a;
+    else
+      hi = a;
+    const double dg = 1.0 - tau.rate(a);
+    double next = dg > 1e-6 ? a - g / dg : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    a = next;
+  }
+  return a;
+}
+
+TEST(KnownDelay, QAndArrivalGiveTheBitsOfTheirPlainForms) {
+  const KnownDelay kd = paper_split();
+  // A round trip whose rate exceeds 1 in places: arrival's bracket and bisection steps.
+  const auto steep = std::make_shared<ExpressionDelay>(Expression::compile("0.1+0.09*sin(15*t)"));
+  const KnownDelay steep_split(std::make_shared<ScaledDelay>(steep, 0.5),
+                               std::make_shared<ScaledDelay>(steep, 0.5));
+  std::size_t compared = 0;
+  for (double s = 0.0; s <= 40.0; s += 0.00037) {
+    for (const KnownDelay* k : {&kd, &steep_split}) {
+      const double q = k->q(s), q_ref = reference_q(*k, s);
+      ASSERT_EQ(std::memcmp(&q, &q_ref, sizeof q), 0) << "q at " << s;
+      const double a = KnownDelay::arrival(k->tau1(), s);
+      const double a_ref = reference_arrival(k->tau1(), s);
+      ASSERT_EQ(std::memcmp(&a, &a_ref, sizeof a), 0) << "arrival at " << s;
+      ++compared;
+    }
+    const double a = KnownDelay::arrival(*steep, s), a_ref = reference_arrival(*steep, s);
+    ASSERT_EQ(std::memcmp(&a, &a_ref, sizeof a), 0) << "steep arrival at " << s;
+  }
+  EXPECT_GT(compared, 200000u);
 }
 
 }  // namespace
