@@ -5,6 +5,8 @@
 // The force on the partner (f_h, f_e) is an output computed from the same state.
 #pragma once
 
+#include <algorithm>
+
 #include "model/teleop_model.h"
 
 namespace tether::model {
@@ -18,7 +20,14 @@ struct AxisState {
 struct MasterArmDynamics {
   Impedance master;
   Impedance arm;
-  double acceleration(const AxisState& s, double f_cm, double fh_star) const;
+  // Inline: RK4 calls it four times a sub-step, and inlined, the sums of the two bodies'
+  // coefficients are computed once a step rather than once a call (the same sums).
+  double acceleration(const AxisState& s, double f_cm, double fh_star) const {
+    const double M1 = master.mass + arm.mass;
+    const double D1 = master.damping + arm.damping;
+    const double K1 = master.stiffness + arm.stiffness;
+    return (f_cm + fh_star - D1 * s.v - K1 * s.x) / M1;
+  }
   // f_h from the arm's law (2): f_h = f_h* - (m_h a + b_h v + k_h x).
   double hand_force(const AxisState& s, double f_cm, double fh_star) const;
 };
@@ -28,8 +37,13 @@ struct SlaveWallDynamics {
   Impedance slave;
   double wall_stiffness = 0.0;
   double wall_damping = 0.0;
-  double contact_force(const AxisState& s) const;
-  double acceleration(const AxisState& s, double f_cs) const;
+  double contact_force(const AxisState& s) const {
+    if (s.x <= 0.0) return 0.0;
+    return std::max(0.0, wall_stiffness * s.x + wall_damping * s.v);
+  }
+  double acceleration(const AxisState& s, double f_cs) const {
+    return (f_cs - contact_force(s) - slave.damping * s.v - slave.stiffness * s.x) / slave.mass;
+  }
 };
 
 // One classical RK4 step of x' = v, v' = accel(t, x, v).
