@@ -25,6 +25,7 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(OpenSSL 3 REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(Threads REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 enable_testing()

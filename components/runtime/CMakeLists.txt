@@ -32,7 +32,7 @@ set_property(SOURCE config/install_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TETHER_INSTALL_QOS_DIR_FROM_BIN="${tether_qos_from_bin}")
 target_include_directories(tether_runtime PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_link_libraries(tether_runtime PUBLIC tether_framework yaml-cpp spdlog::spdlog
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json Threads::Threads)
 
 # Binaries link the component kinds themselves (tether_components): the shorthand reads the
 # six paper components' parameters, and every kind must register before main().
