@@ -12,7 +12,7 @@ namespace tether::runtime {
 namespace {
 constexpr std::size_t kBuffer = 1 << 20;
 constexpr std::size_t kCell = 32;  // a cell at most: 10 digits, sign, point, e-308, comma
-// Four blocks of 512 rows: about 1 MB for the paper's 58 columns, and 512 ticks of slack
+// Four blocks of 512 rows: half a megabyte for the paper's 32 columns, and 512 ticks of slack
 // between the simulator and the formatting before either waits for the other.
 constexpr std::size_t kBlocks = 4;
 constexpr std::size_t kRowsPerBlock = 512;
