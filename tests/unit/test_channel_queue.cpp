@@ -114,31 +114,30 @@ void expect_same_releases(const Case& c) {
   }
 }
 
-RelayFault reorder() {
+RelayFault fault(FaultKind kind, double at_s, double duration_s) {
   RelayFault f;
-  f.kind = FaultKind::kReorder;
-  f.at_s = 0.5;
-  f.duration_s = 1.0;
+  f.kind = kind;
+  f.at_s = at_s;
+  f.duration_s = duration_s;
+  return f;
+}
+
+RelayFault reorder() {
+  RelayFault f = fault(FaultKind::kReorder, 0.5, 1.0);
   f.probability = 0.3;
   f.by_s = 0.015;
   return f;
 }
 
 RelayFault duplicate() {
-  RelayFault f;
-  f.kind = FaultKind::kDuplicate;
-  f.at_s = 1.2;
-  f.duration_s = 1.5;
+  RelayFault f = fault(FaultKind::kDuplicate, 1.2, 1.5);
   f.probability = 0.4;
   f.after_s = 0.004;
   return f;
 }
 
 RelayFault spike() {
-  RelayFault f;
-  f.kind = FaultKind::kSpike;
-  f.at_s = 2.5;
-  f.duration_s = 0.3;
+  RelayFault f = fault(FaultKind::kSpike, 2.5, 0.3);
   f.factor = 4.0;
   return f;
 }

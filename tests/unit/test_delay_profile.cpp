@@ -1,9 +1,9 @@
+#include "../support/same_bits.h"
 #include "model/delay_profile.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <memory>
 #include <random>
@@ -257,9 +257,9 @@ void expect_value_rate_is_value_and_rate(const DelayProfile& d, double t0, doubl
     double v = 0.0, r = 0.0;
     d.value_rate(t, v, r);
     const double value = d.value(t);
-    ASSERT_EQ(std::memcmp(&v, &value, sizeof v), 0) << d.describe() << " at " << t;
+    ASSERT_EQ(test::bits(v), test::bits(value)) << d.describe() << " at " << t;
     const double rate = d.rate(t);
-    ASSERT_EQ(std::memcmp(&r, &rate, sizeof r), 0) << d.describe() << " at " << t;
+    ASSERT_EQ(test::bits(r), test::bits(rate)) << d.describe() << " at " << t;
   }
 }
 

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <memory>
 
+#include "../support/same_bits.h"
 #include "model/delay_profile.h"
 #include "model/known_delay.h"
 
@@ -117,14 +117,14 @@ TEST(KnownDelay, QAndArrivalGiveTheBitsOfTheirPlainForms) {
   for (double s = 0.0; s <= 40.0; s += 0.00037) {
     for (const KnownDelay* k : {&kd, &steep_split}) {
       const double q = k->q(s), q_ref = reference_q(*k, s);
-      ASSERT_EQ(std::memcmp(&q, &q_ref, sizeof q), 0) << "q at " << s;
+      ASSERT_EQ(test::bits(q), test::bits(q_ref)) << "q at " << s;
       const double a = KnownDelay::arrival(k->tau1(), s);
       const double a_ref = reference_arrival(k->tau1(), s);
-      ASSERT_EQ(std::memcmp(&a, &a_ref, sizeof a), 0) << "arrival at " << s;
+      ASSERT_EQ(test::bits(a), test::bits(a_ref)) << "arrival at " << s;
       ++compared;
     }
     const double a = KnownDelay::arrival(*steep, s), a_ref = reference_arrival(*steep, s);
-    ASSERT_EQ(std::memcmp(&a, &a_ref, sizeof a), 0) << "steep arrival at " << s;
+    ASSERT_EQ(test::bits(a), test::bits(a_ref)) << "steep arrival at " << s;
   }
   EXPECT_GT(compared, 200000u);
 }
