@@ -33,6 +33,7 @@ add_executable(tether-unit-tests
   unit/test_watch_bound.cpp
   unit/test_channel_queue.cpp
   unit/test_csv_writer.cpp
+  unit/test_discovery_attempts.cpp
 )
 target_link_libraries(tether-unit-tests PRIVATE tether_components tether_model tether_runtime tether_launch
                       tether_monitor tether_soak tether_compare GTest::gtest_main)

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 
 #include "support/process.h"
@@ -285,11 +286,17 @@ TEST(Deploy, SecuredEachHostGetsOnlyItsOwnKeysAndNoneAreLeft) {
   const unsigned dir_mode = mode_of(remote + "lab/keys");
   const int rc = t.wait_exit(90);
   // A known defect, open under the security issue: now and then two secured participants
-  // never match (seen in 1 of 6 quiet runs and 2 of 3 CI runs; the others match within 5 s),
-  // also two on the same host, and a longer discovery timeout does not help. Then the run
-  // stops before the keys can be looked at: shown as skipped, with the line that says so.
+  // never match (more often under load), and a longer discovery timeout does not help; fresh
+  // ones do, so deploy starts every host again (dds.security.discovery_attempts, 3). Only when
+  // every attempt failed does the run stop before the keys can be looked at: shown as
+  // skipped, with the line that says so.
   if (rc != 0 && t.output().find("FAILED discovery") != std::string::npos) {
-    GTEST_SKIP() << "secured discovery did not complete (known defect): " << t.output();
+    GTEST_SKIP() << "secured discovery did not complete in any attempt (known defect): "
+                 << t.output();
+  }
+  if (t.output().find("discovery did not complete; starting every one of its hosts again") !=
+      std::string::npos) {
+    std::cout << "[   NOTE   ] secured discovery needed more than one attempt\n";
   }
   EXPECT_EQ(rc, 0) << t.output();
   EXPECT_EQ(ops, (std::vector<std::string>{"controller", "master", "operator"}));

@@ -30,6 +30,10 @@ struct DdsSettings {
   // DDS Security: the keystore folder `tether security init` wrote (absolute; given against
   // the deployment file). Empty: off. Never copied into a run folder.
   std::string security_dir;
+  // With security: how many times `run`, `launch` and `deploy` start every member when
+  // secured discovery did not complete (Fast DDS 2.9 now and then never authenticates a pair
+  // of participants under load; fresh participants do).
+  int security_discovery_attempts = 3;
   double discovery_timeout_s = 10.0;
   // Safety: an input older than this puts the affected side in safe mode.
   double max_input_age_s = 0.006;

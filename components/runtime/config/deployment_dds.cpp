@@ -92,6 +92,12 @@ DdsSettings parse_dds(const MapReader& top, const std::string& base_dir, bool ho
       s.security_dir =
           fs::weakly_canonical(fs::absolute(dir.is_absolute() ? dir : fs::path(base_dir) / dir))
               .string();
+      const double attempts = sec.number_or("discovery_attempts", s.security_discovery_attempts);
+      if (!(attempts >= 1 && attempts <= 5 && attempts == static_cast<int>(attempts))) {
+        sec.fail("discovery_attempts",
+                 "must be a whole number in [1, 5] (got " + to_text(attempts) + ")");
+      }
+      s.security_discovery_attempts = static_cast<int>(attempts);
       sec.finish();
     }
     s.discovery_timeout_s = m.number_or("discovery_timeout_s", s.discovery_timeout_s);

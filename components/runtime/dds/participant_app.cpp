@@ -181,7 +181,7 @@ bool ParticipantApp::discover() {
     if (monotonic_ns() > give_up) {
       log_->error("discovery incomplete after {:.1f} s{}", d_.dds.discovery_timeout_s,
                   unmatched().empty() ? "" : ": nothing matched on " + unmatched());
-      say(launch::protocol::failed("discovery"));
+      say(launch::protocol::failed(launch::protocol::kDiscoveryIncomplete));
       return false;
     }
     usleep(10'000);

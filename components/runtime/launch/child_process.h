@@ -22,7 +22,16 @@ class ChildProcess {
   // In a process group of its own: signals reach everything it started (a runner's
   // children), and a Ctrl-C at the terminal reaches only the launcher, which stops it.
   void set_own_group() { own_group_ = true; }
-  void start();                        // throws std::runtime_error; argv[0] looked up in PATH
+  void start();  // throws std::runtime_error; argv[0] looked up in PATH
+  // After it exited: the next start() is a first one again (an attempt at the start that
+  // failed before anything ran; neither a restart nor its CPU counts).
+  void forget_exit() {
+    if (!exited_) return;
+    pid_ = -1;
+    exited_ = false;
+    status_ = 0;
+    usage_ = {};
+  }
   bool send(const std::string& line);  // one line on its stdin
   void close_stdin();                  // EOF on its stdin
   // Reads what is available on its stdout; complete lines are appended to `lines`.

@@ -67,6 +67,9 @@ LifecyclePolicy component_policy(const runtime::Deployment& d, const LaunchOptio
   p.final_grace_s = 3.0;
   p.restart = o.restart;
   p.log_failures = true;
+  // Under deploy (a host's launch) the deploy starts every host again instead.
+  const bool secured = !d.dds.security_dir.empty();
+  p.discovery_attempts = secured && o.host.empty() ? d.dds.security_discovery_attempts : 1;
   return p;
 }
 

@@ -17,6 +17,10 @@ class ComponentKind final : public MemberKind {
   explicit ComponentKind(DiscoveryServer* server) : server_(server) {}
   std::string start_error(const Member& m, const std::string& why) const override;
   std::string failed(const Member& m, const std::string& what) const override;
+  bool discovery_failure(const std::string& text) const override {
+    return text == protocol::kDiscoveryIncomplete;
+  }
+  const char* members() const override { return "components"; }
   std::string ended_early(const Member& m, Phase p) const override;
   std::string never_answered(const Member& m) const override;
   std::string not_ready(const std::vector<const Member*>& missing) const override;

@@ -21,6 +21,12 @@ std::string HostKind::failed(const Member& m, const std::string& what) const {
   return "host " + m.name() + ": " + what;
 }
 
+bool HostKind::discovery_failure(const std::string& text) const {
+  const std::string said =
+      ": " + protocol::format(protocol::failed(protocol::kDiscoveryIncomplete)) + " (host ";
+  return text.find(said) != std::string::npos;
+}
+
 std::string HostKind::ended_early(const Member& m, Phase) const {
   const HostPart& p = part(m);
   return "host " + m.name() + ": its runner '" + p.host->runner_text + "' ended (" +
@@ -82,6 +88,7 @@ LifecyclePolicy host_policy(const runtime::Deployment& d, const DeployOptions&) 
   p.restart = false;  // each launch restarts its own components (--restart is passed on)
   p.interrupt_fails = true;
   p.stop_note = "stopping every host";
+  p.discovery_attempts = d.dds.security_dir.empty() ? 1 : d.dds.security_discovery_attempts;
   return p;
 }
 

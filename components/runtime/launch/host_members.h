@@ -27,6 +27,9 @@ class HostKind final : public MemberKind {
       : d_(d), parts_(parts), ready_bound_s_(ready_bound_s) {}
   std::string start_error(const Member& m, const std::string& why) const override;
   std::string failed(const Member& m, const std::string& what) const override;
+  // A host's launch passes its first failure on: "<component>: FAILED discovery (host h)".
+  bool discovery_failure(const std::string& text) const override;
+  const char* members() const override { return "hosts"; }
   std::string ended_early(const Member& m, Phase p) const override;
   std::string never_answered(const Member& m) const override;
   std::string not_ready(const std::vector<const Member*>& missing) const override;

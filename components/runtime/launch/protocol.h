@@ -84,6 +84,8 @@ inline Message diverged(double t) {
 inline Message failed(std::string what) {
   return {Word::kFailed, 0, 0.0, std::move(what)};
 }
+// What a component says when its discovery did not complete within the bound.
+inline constexpr const char* kDiscoveryIncomplete = "discovery";
 inline Message done(std::string folder = {}) {
   return {Word::kDone, 0, 0.0, std::move(folder)};
 }

@@ -108,14 +108,40 @@ double Lifecycle::since_epoch_s() const {
 bool Lifecycle::start() {
   phase_ = Phase::kStarting;
   fail(kind_.before_start());
-  if (failures_.empty()) start_members(!policy_.first.empty());
-  if (failures_.empty()) discover();
+  for (int attempt = 1; failures_.empty(); ++attempt) {
+    start_members(!policy_.first.empty());
+    if (failures_.empty()) discover();
+    if (failures_.empty() || !again_after_discovery(attempt)) break;
+  }
   if (failures_.empty() && upstream_) await_start();
   if (!failures_.empty()) {
     refuse();
     return false;
   }
   begin();
+  return true;
+}
+
+// A discovery that did not complete, as the first failure, with attempts left: every member
+// is stopped and started afresh (new participants, new handshakes), and the attempt's
+// failures are said as warnings. Nothing has run yet, so nothing is lost.
+bool Lifecycle::again_after_discovery(int attempt) {
+  if (!first_failure_is_discovery_ || attempt >= policy_.discovery_attempts) return false;
+  for (Member& m : members_) kind_.stop(m);
+  stop_all(procs_, policy_.refused_grace_s);
+  tail_.pump(stderr);
+  if (log_) {
+    for (const std::string& f : failures_) log_->warn("{}", f);
+    log_->warn(
+        "{}: discovery did not complete; starting every one of its {} again (attempt {} of {})",
+        policy_.run_name, kind_.members(), attempt + 1, policy_.discovery_attempts);
+  }
+  failures_.clear();
+  first_failure_is_discovery_ = false;
+  for (Member& m : members_) {
+    m.process->forget_exit();  // a new attempt at the start, not a restart
+    m = Member{m.process};
+  }
   return true;
 }
 
@@ -168,6 +194,7 @@ void Lifecycle::on_discovery_message(Member& m, const protocol::Message& msg) {
       if (!rest_started_) start_members(false);
       break;
     case protocol::Word::kFailed:
+      if (failures_.empty()) first_failure_is_discovery_ = kind_.discovery_failure(msg.text);
       fail(kind_.failed(m, msg.text));
       break;
     default:
@@ -180,6 +207,8 @@ void Lifecycle::check_early_exits() {
   for (Member& m : members_) {
     if (m.ended || m.process->pid() <= 0 || !m.process->reap()) continue;
     m.ended = true;
+    // What it said before it exited may still be in its pipe: a FAILED it gave is the cause.
+    for (const Line& l : poll(0)) on_discovery_message(*l.member, l.message);
     tail_.pump(stderr);
     if (failures_.empty()) fail(kind_.ended_early(m, phase_));
   }

@@ -56,6 +56,9 @@ class MemberKind {
   // What a user reads; each names the member (a component, or a host).
   virtual std::string start_error(const Member& m, const std::string& why) const = 0;
   virtual std::string failed(const Member& m, const std::string& what) const = 0;
+  // Whether a member's FAILED text says its discovery did not complete.
+  virtual bool discovery_failure(const std::string& text) const = 0;
+  virtual const char* members() const = 0;  // "components", "hosts": in log lines
   virtual std::string ended_early(const Member& m, Phase p) const = 0;  // before Running
   virtual std::string never_answered(const Member& m) const = 0;        // no UP in time
   virtual std::string not_ready(const std::vector<const Member*>& missing) const = 0;
@@ -89,6 +92,9 @@ struct LifecyclePolicy {
   bool interrupt_fails = false;  // Ctrl-C fails the run, or only stops it
   bool log_failures = false;     // each failure as an error line when it happens
   std::string stop_note;         // a warning line when the members are asked to stop
+  // Times every member is started when the first failure is a discovery that did not
+  // complete (MemberKind::discovery_failure): 1 tries once.
+  int discovery_attempts = 1;
 };
 
 class Lifecycle {
@@ -120,6 +126,7 @@ class Lifecycle {
   void fail(std::string what);
   void start_members(bool first_only);
   void discover();
+  bool again_after_discovery(int attempt);
   void on_discovery_message(Member& m, const protocol::Message& msg);
   void check_early_exits();
   void report_silent_members();
@@ -145,6 +152,7 @@ class Lifecycle {
   std::vector<protocol::Message> from_upstream_;  // of the last poll
   Phase phase_ = Phase::kStarting;
   std::vector<std::string> failures_;
+  bool first_failure_is_discovery_ = false;
   bool rest_started_ = false;
   std::int64_t epoch_ns_ = 0;
   std::int64_t sent_epoch_ns_ = 0;  // as sent to the members (wall clock to hosts)
