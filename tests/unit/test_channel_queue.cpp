@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/relay_fault.h"
 #include "common/samples.h"
 #include "framework/channel_queue.h"
 #include "framework/faults.h"
@@ -114,13 +115,7 @@ void expect_same_releases(const Case& c) {
   }
 }
 
-RelayFault fault(FaultKind kind, double at_s, double duration_s) {
-  RelayFault f;
-  f.kind = kind;
-  f.at_s = at_s;
-  f.duration_s = duration_s;
-  return f;
-}
+using test::fault;
 
 RelayFault reorder() {
   RelayFault f = fault(FaultKind::kReorder, 0.5, 1.0);

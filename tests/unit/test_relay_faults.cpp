@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/relay_fault.h"
 #include "common/device_integrator.h"
 #include "common/param_error.h"
 #include "framework/channel_queue.h"
@@ -65,13 +66,7 @@ std::vector<Out> run(const std::vector<RelayFault>& faults, double until_s = 3.0
   return out;
 }
 
-RelayFault fault(FaultKind kind, double at, double duration) {
-  RelayFault f;
-  f.kind = kind;
-  f.at_s = at;
-  f.duration_s = duration;
-  return f;
-}
+using test::fault;
 
 std::size_t sent_in(const std::vector<Out>& out, double a, double b) {
   std::size_t n = 0;
