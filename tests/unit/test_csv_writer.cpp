@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,23 @@ TEST_F(CsvWriterTest, RowsReachTheFileWithoutClose) {
     for (const auto& r : rows) w.write(r.data());
   }
   expect_file_holds(path, layout, rows);
+}
+
+// A file that takes no data (a full disk: /dev/full fails every write) is an error at close(),
+// naming the file, also when the writes failed on the formatting thread.
+TEST_F(CsvWriterTest, AWriteThatFailsIsAnErrorAtClose) {
+  if (!std::filesystem::is_character_file("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  const RecordingLayout& layout = exec.layout();
+  // About 4 MB of text: more than the 1 MB buffer, so the formatting thread writes too.
+  const auto rows = random_rows(9000, layout.size());
+  CsvWriter w("/dev/full", layout);
+  for (const auto& r : rows) w.write(r.data());
+  try {
+    w.close();
+    ADD_FAILURE() << "close() on /dev/full did not throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/full"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
