@@ -151,5 +151,15 @@ TEST_F(CsvWriterTest, AWriteThatFailsIsAnErrorAtClose) {
   }
 }
 
+// Nothing formats a row written after close(): it is refused, not lost.
+TEST_F(CsvWriterTest, ARowAfterCloseIsRefused) {
+  const RecordingLayout& layout = exec.layout();
+  const auto rows = random_rows(1, layout.size());
+  CsvWriter w((dir / "closed.csv").string(), layout);
+  w.write(rows[0].data());
+  w.close();
+  EXPECT_THROW(w.write(rows[0].data()), std::logic_error);
+}
+
 }  // namespace
 }  // namespace tether

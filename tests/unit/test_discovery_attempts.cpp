@@ -110,6 +110,20 @@ TEST_F(DiscoveryAttempts, AnyOtherFailureIsNotTriedAgain) {
   EXPECT_EQ(starts("master"), 1);
 }
 
+// A member that exits without saying FAILED (a crash) is the failure, and not a discovery:
+// nothing starts again.
+TEST_F(DiscoveryAttempts, AMemberThatExitsWithoutAFailureIsNotTriedAgain) {
+  Lifecycle run(kind_, policy(2), tail_, nullptr, nullptr);
+  const std::string started = fifo();
+  run.add(member("slave", 1, "not the protocol", "read go < " + started));
+  run.add(member("master", 0, "", "echo go > " + started));
+  EXPECT_FALSE(run.start());
+  EXPECT_EQ(starts("slave"), 1);
+  EXPECT_EQ(starts("master"), 1);
+  ASSERT_FALSE(run.failures().empty());
+  EXPECT_NE(run.failures().front().find("slave"), std::string::npos) << run.failures().front();
+}
+
 TEST_F(DiscoveryAttempts, OneAttemptIsTheDefault) {
   Lifecycle run(kind_, policy(LifecyclePolicy{}.discovery_attempts), tail_, nullptr, nullptr);
   run.add(member("slave", 1, discovery_failed));

@@ -126,7 +126,10 @@ bool Lifecycle::start() {
 // is stopped and started afresh (new participants, new handshakes), and the attempt's
 // failures are said as warnings. Nothing has run yet, so nothing is lost.
 bool Lifecycle::again_after_discovery(int attempt) {
-  if (!first_failure_is_discovery_ || attempt >= policy_.discovery_attempts) return false;
+  // The first failure: a member never answering goes before it (report_silent_members).
+  const bool discovery = !failures_.empty() && failures_.front() == discovery_failure_;
+  if (!discovery || attempt >= policy_.discovery_attempts) return false;
+  if (interrupted() || upstream_stops()) return false;
   for (Member& m : members_) kind_.stop(m);
   stop_all(procs_, policy_.refused_grace_s);
   tail_.pump(stderr);
@@ -137,7 +140,7 @@ bool Lifecycle::again_after_discovery(int attempt) {
         policy_.run_name, kind_.members(), attempt + 1, policy_.discovery_attempts);
   }
   failures_.clear();
-  first_failure_is_discovery_ = false;
+  discovery_failure_.clear();
   for (Member& m : members_) {
     m.process->forget_exit();  // a new attempt at the start, not a restart
     m = Member{m.process};
@@ -194,7 +197,9 @@ void Lifecycle::on_discovery_message(Member& m, const protocol::Message& msg) {
       if (!rest_started_) start_members(false);
       break;
     case protocol::Word::kFailed:
-      if (failures_.empty()) first_failure_is_discovery_ = kind_.discovery_failure(msg.text);
+      if (failures_.empty() && kind_.discovery_failure(msg.text)) {
+        discovery_failure_ = kind_.failed(m, msg.text);
+      }
       fail(kind_.failed(m, msg.text));
       break;
     default:
@@ -208,7 +213,12 @@ void Lifecycle::check_early_exits() {
     if (m.ended || m.process->pid() <= 0 || !m.process->reap()) continue;
     m.ended = true;
     // What it said before it exited may still be in its pipe: a FAILED it gave is the cause.
-    for (const Line& l : poll(0)) on_discovery_message(*l.member, l.message);
+    // Its own lines only: another member's, or deploy's, wait for the next poll.
+    std::vector<std::string> left;
+    m.process->read_lines(left);
+    for (const std::string& text : left) {
+      if (const auto msg = protocol::parse(text)) on_discovery_message(m, *msg);
+    }
     tail_.pump(stderr);
     if (failures_.empty()) fail(kind_.ended_early(m, phase_));
   }

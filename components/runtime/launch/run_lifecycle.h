@@ -152,7 +152,7 @@ class Lifecycle {
   std::vector<protocol::Message> from_upstream_;  // of the last poll
   Phase phase_ = Phase::kStarting;
   std::vector<std::string> failures_;
-  bool first_failure_is_discovery_ = false;
+  std::string discovery_failure_;  // the first failure, when it was a discovery
   bool rest_started_ = false;
   std::int64_t epoch_ns_ = 0;
   std::int64_t sent_epoch_ns_ = 0;  // as sent to the members (wall clock to hosts)

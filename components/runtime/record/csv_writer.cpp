@@ -22,11 +22,16 @@ CsvWriter::CsvWriter(const std::string& path, const RecordingLayout& layout)
     : layout_(layout), columns_(layout.columns().size()), path_(path), buf_(kBuffer) {
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw std::runtime_error(path + ": cannot create (" + std::strerror(errno) + ")");
-  const std::string h = layout.header() + "\n";
-  failed_ = std::fwrite(h.data(), 1, h.size(), f_) != h.size();
-  blocks_.resize(kBlocks);
-  for (Block& b : blocks_) b.values.resize(kRowsPerBlock * columns_);
-  thread_ = std::thread([this] { format_loop(); });
+  try {
+    const std::string h = layout.header() + "\n";
+    failed_ = std::fwrite(h.data(), 1, h.size(), f_) != h.size();
+    blocks_.resize(kBlocks);
+    for (Block& b : blocks_) b.values.resize(kRowsPerBlock * columns_);
+    thread_ = std::thread([this] { format_loop(); });
+  } catch (...) {
+    std::fclose(f_);  // no destructor runs for a constructor that throws
+    throw;
+  }
 }
 
 // Without close() (a run unwinding): what was written still reaches the file.
@@ -38,6 +43,9 @@ CsvWriter::~CsvWriter() {
 }
 
 void CsvWriter::write(const double* values) {
+  // After close() nothing formats what is written: a row would be lost, then write() would
+  // wait for a free block forever.
+  if (!f_) throw std::logic_error(path_ + ": row written after close()");
   Block& b = blocks_[filling_];
   std::copy(values, values + columns_, b.values.data() + b.rows * columns_);
   if (++b.rows == kRowsPerBlock) hand_over();

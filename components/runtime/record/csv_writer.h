@@ -25,8 +25,10 @@ class CsvWriter {
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
-  void write(const double* values);  // allocation-free; waits only while every block is full
-  void close();                      // throws when the data did not reach the file
+  // Allocation-free; waits only while every block is full. Throws std::logic_error after
+  // close().
+  void write(const double* values);
+  void close();  // throws when the data did not reach the file
 
  private:
   struct Block {
