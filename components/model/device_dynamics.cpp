@@ -1,7 +1,5 @@
 #include "model/device_dynamics.h"
 
-#include <algorithm>
-
 namespace tether::model {
 
 double MasterArmDynamics::hand_force(const AxisState& s, double f_cm, double fh_star) const {

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "text_file.h"
+
 namespace tether::test {
 
 inline std::int64_t monotonic_ns() {
@@ -132,13 +134,6 @@ inline std::filesystem::path scratch_dir(const std::string& what, const std::str
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;
-}
-
-inline std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // A column of a CSV with a header row, as numbers.

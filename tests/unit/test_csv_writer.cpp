@@ -7,25 +7,19 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "../support/paper.h"
+#include "../support/text_file.h"
 #include "runtime/record/csv_writer.h"
 
 namespace tether {
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::read_text;
 
 using runtime::Column;
 using runtime::CsvWriter;

@@ -196,12 +196,12 @@ void Lifecycle::on_discovery_message(Member& m, const protocol::Message& msg) {
     case protocol::Word::kServerUp:
       if (!rest_started_) start_members(false);
       break;
-    case protocol::Word::kFailed:
-      if (failures_.empty() && kind_.discovery_failure(msg.text)) {
-        discovery_failure_ = kind_.failed(m, msg.text);
-      }
-      fail(kind_.failed(m, msg.text));
+    case protocol::Word::kFailed: {
+      std::string what = kind_.failed(m, msg.text);
+      if (failures_.empty() && kind_.discovery_failure(msg.text)) discovery_failure_ = what;
+      fail(std::move(what));
       break;
+    }
     default:
       break;
   }
