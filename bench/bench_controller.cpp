@@ -79,7 +79,7 @@ Setup make_setup() {
   // Free motion: contact would switch the true parameters, and the steady case is what a
   // per-step figure should describe.
   m::UnknownDynamics unknown;
-  unknown.arm = rt::params_of<tether::OperatorParams>(d, "operator").arm;
+  unknown.arm = rt::params_of<tether::OperatorParams>(d, "operator").arm();
   unknown.environment = m::Impedance{0.0, 0.0, 0.0};
   s.forcing.resize(kForceRing);
   for (long i = 0; i < kForceRing; ++i) {
@@ -100,8 +100,8 @@ Setup make_setup() {
     }
   }
   // Both devices at the paper's initial -0.05 m, at rest and aligned.
-  s.x0 = m::to_state(s.core.known.alpha_p, master.initial_position, 0.0, slave.initial_position,
-                     0.0, master.initial_position, 0.0);
+  s.x0 = m::to_state(s.core.known.alpha_p, master.initial_position[0], 0.0,
+                     slave.initial_position[0], 0.0, master.initial_position[0], 0.0);
   return s;
 }
 

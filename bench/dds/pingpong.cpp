@@ -256,7 +256,7 @@ struct Recorder {
     rtt_us.push_back(static_cast<double>(now - sent) * 1e-3);
     fwd_us.push_back(static_cast<double>(picked - sent) * 1e-3);
     back_us.push_back(static_cast<double>(now - picked) * 1e-3);
-    if (loop) late_b_us.push_back(c.f_cs() * 1e-3);
+    if (loop) late_b_us.push_back(c.f_cs()[0] * 1e-3);
   }
 };
 
@@ -656,7 +656,7 @@ int echo_child(const EchoOptions& o) {
           reader->take_each([&](const Command& c) {
             echo = c;
             echo.header().delivered_at(static_cast<double>(dds::monotonic_ns()));
-            echo.f_cs(static_cast<double>(late));
+            echo.f_cs()[0] = static_cast<double>(late);
             writer->write(echo);
           });
         }

@@ -1,5 +1,5 @@
 // The part of a device both master and slave share: apply delivered commands at their
-// arrival times, never out of order, and integrate the axis with RK4 at a fixed sub-step up
+// arrival times, never out of order, and integrate the axes with RK4 at a fixed sub-step up
 // to the sample time, splitting the sub-step where a command starts acting.
 #pragma once
 
@@ -17,7 +17,7 @@ struct CommandInForce {
   std::uint64_t seq = 0;
   double sent_at = 0.0;
   double applied_at = 0.0;
-  double force = 0.0;
+  AxisValues force{};  // per axis
 };
 
 // What a device accepts as a command of its controller, security on or off: a forged command
@@ -47,14 +47,16 @@ inline bool command_from_the_past(const CommandSample& c, const fw::SampleHeader
 
 class DeviceIntegrator {
  public:
-  DeviceIntegrator(double x0, double initial_force, double substep_s, double t0)
-      : substep_(substep_s), t_(t0) {
-    state_.x = x0;
+  // x0 and initial_force: the first `axes` entries, one per axis.
+  DeviceIntegrator(std::size_t axes, const AxisValues& x0, const AxisValues& initial_force,
+                   double substep_s, double t0)
+      : axes_(axes), substep_(substep_s), t_(t0) {
+    for (std::size_t i = 0; i < axes; ++i) state_[i].x = x0[i];
     in_force_.force = initial_force;
   }
 
-  // Advances from the last sample time to t. pick(command) selects this device's force;
-  // accel(t, state, force) is the device's dynamics.
+  // Advances from the last sample time to t. pick(command) selects this device's forces (an
+  // AxisValues); accel(t, states, forces, a) fills the axes' accelerations.
   template <class Pick, class Accel>
   void advance(double t, const DeliveredCommand* commands, std::size_t n, const Pick& pick,
                const Accel& accel) {
@@ -82,7 +84,7 @@ class DeviceIntegrator {
 
   // A restarted device: the state an earlier incarnation last recorded, at its time. No
   // command is in force until one arrives (the echo of the old one would be stale).
-  void resume(const model::AxisState& s, double t) {
+  void resume(const model::AxesState& s, double t) {
     state_ = s;
     t_ = t;
     in_force_.valid = false;
@@ -92,11 +94,23 @@ class DeviceIntegrator {
   const CommandChecks& checks() const { return checks_; }
   std::uint64_t refused_implausible() const { return implausible_; }
 
-  const model::AxisState& state() const { return state_; }
+  std::size_t axes() const { return axes_; }
+  const model::AxesState& state() const { return state_; }
   const CommandInForce& in_force() const { return in_force_; }
   double time() const { return t_; }
   std::uint64_t rejected_out_of_order() const { return rejected_; }
 
+  // The sample's state and echo (positions and velocities of every axis).
+  void fill(DeviceSample& s) const {
+    fill_state(s);
+    fill_echo(s);
+  }
+  void fill_state(DeviceSample& s) const {
+    for (std::size_t i = 0; i < axes_; ++i) {
+      s.x[i] = state_[i].x;
+      s.v[i] = state_[i].v;
+    }
+  }
   void fill_echo(DeviceSample& s) const {
     s.has_command = in_force_.valid;
     s.command_seq = in_force_.seq;
@@ -105,11 +119,13 @@ class DeviceIntegrator {
   }
 
  private:
-  bool plausible(const CommandSample& c, double force, double at) const {
+  bool plausible(const CommandSample& c, const AxisValues& force, double at) const {
     if (checks_.period_s <= 0.0) return true;
-    if (!std::isfinite(force) ||
-        (checks_.max_force_n > 0.0 && std::abs(force) > checks_.max_force_n))
-      return false;
+    for (std::size_t i = 0; i < axes_; ++i) {
+      if (!std::isfinite(force[i]) ||
+          (checks_.max_force_n > 0.0 && std::abs(force[i]) > checks_.max_force_n))
+        return false;
+    }
     const double claimed = static_cast<double>(c.seq) * checks_.period_s;
     if (claimed > at + checks_.max_lead_s || c.sent_at > at + checks_.max_lead_s) return false;
     if (!in_force_.valid) return true;
@@ -120,8 +136,8 @@ class DeviceIntegrator {
 
   template <class Accel>
   void integrate_to(double target, const Accel& accel) {
-    const double f = in_force_.force;
-    auto a = [&](double tt, const model::AxisState& s) { return accel(tt, s, f); };
+    const double* f = in_force_.force.data();
+    auto a = [&](double tt, const model::AxisState* s, double* out) { accel(tt, s, f, out); };
     while (t_ < target) {
       const double h = std::min(substep_, target - t_);
       // Sub-steps shorter than rounding noise would only accumulate it.
@@ -129,14 +145,15 @@ class DeviceIntegrator {
         t_ = target;
         break;
       }
-      state_ = model::rk4_step(state_, t_, h, a);
+      model::rk4_step_axes(state_.data(), axes_, t_, h, a);
       t_ += h;
     }
   }
 
+  std::size_t axes_;
   double substep_;
   double t_;
-  model::AxisState state_;
+  model::AxesState state_{};
   CommandInForce in_force_;
   CommandChecks checks_;
   std::uint64_t rejected_ = 0;

@@ -1,5 +1,9 @@
-// Parameters shared by both devices (master and slave have the same shape).
+// Parameters shared by both devices (master and slave have the same shape). The plant's
+// values are per axis: one number (the same on every axis) or one per axis.
 #pragma once
+
+#include <algorithm>
+#include <utility>
 
 #include "common/device_integrator.h"
 #include "common/param_error.h"
@@ -9,10 +13,12 @@
 namespace tether {
 
 struct DeviceParams {
-  model::Impedance device{1.0, 1.0, 0.0};
-  double initial_position = -0.05;  // [m], at rest
-  double initial_command = 0.0;     // force in force before any command arrives [N]
-  double substep_s = 1e-4;          // RK4 sub-step inside the period
+  std::vector<double> mass{1.0};               // [kg] per axis
+  std::vector<double> damping{1.0};            // [N s/m]
+  std::vector<double> stiffness{0.0};          // [N/m]
+  std::vector<double> initial_position{-0.05};  // [m], at rest
+  std::vector<double> initial_command{0.0};    // force in force before any command arrives [N]
+  double substep_s = 1e-4;                     // RK4 sub-step inside the period
   // Safe mode of the slave: a local PD holding the position where it entered [N/m, N s/m].
   double hold_stiffness = 400.0;
   double hold_damping = 40.0;
@@ -24,13 +30,24 @@ struct DeviceParams {
   CommandChecks command_checks(double period_s) const {
     return {period_s, command_max_lead_s, command_max_jump_s, command_limit_n};
   }
+  // Axis i's mass-damper-spring.
+  model::Impedance axis(std::size_t i) const {
+    return {fw::per_axis(mass, i), fw::per_axis(damping, i), fw::per_axis(stiffness, i)};
+  }
+  AxisValues initial_positions() const { return values(initial_position); }
+  AxisValues initial_commands() const { return values(initial_command); }
 
   void visit(fw::Visit& v) {
-    v.field("mass", device.mass, "kg", "the device's moving mass").required().positive();
-    v.field("damping", device.damping, "N s/m", "viscous damping").required().non_negative();
-    v.field("stiffness", device.stiffness, "N/m", "spring to the origin").required().non_negative();
-    v.field("initial_position", initial_position, "m", "at rest at t = 0").required();
-    v.field("initial_command", initial_command, "N",
+    v.field("mass", mass, fw::kPerAxis, "kg", "the device's moving mass").required().positive();
+    v.field("damping", damping, fw::kPerAxis, "N s/m", "viscous damping")
+        .required()
+        .non_negative();
+    v.field("stiffness", stiffness, fw::kPerAxis, "N/m", "spring to the origin")
+        .required()
+        .non_negative();
+    v.field("initial_position", initial_position, fw::kPerAxis, "m", "at rest at t = 0")
+        .required();
+    v.field("initial_command", initial_command, fw::kPerAxis, "N",
             "force in force before the first command arrives (default: the controller's "
             "initial command in the six-section form, else 0)");
     v.field("substep_s", substep_s, "s", "RK4 sub-step inside the period")
@@ -50,11 +67,34 @@ struct DeviceParams {
         .non_negative();
   }
 
-  void validate() const {
-    require_positive(device.mass, "mass");
-    require_non_negative(device.damping, "damping");
-    require_non_negative(device.stiffness, "stiffness");
+  // `axes`: the deployment's; every per-axis list has one value or that many. 0 (read time,
+  // before the component knows the deployment): the lists need only agree with one another.
+  void validate(std::size_t axes = 0) const {
+    const std::pair<const char*, const std::vector<double>*> lists[] = {
+        {"mass", &mass},
+        {"damping", &damping},
+        {"stiffness", &stiffness},
+        {"initial_position", &initial_position},
+        {"initial_command", &initial_command}};
+    if (axes == 0) {
+      axes = 1;
+      for (const auto& kl : lists) axes = std::max(axes, kl.second->size());
+    }
+    for (const auto& [key, list] : lists) require_per_axis(*list, axes, key);
+    for (std::size_t i = 0; i < axes; ++i) {
+      const model::Impedance z = axis(i);
+      require_positive(z.mass, "mass");
+      require_non_negative(z.damping, "damping");
+      require_non_negative(z.stiffness, "stiffness");
+    }
     require(substep_s > 0.0 && substep_s <= 1e-3, "substep_s", substep_s, "must be in (0, 0.001]");
+  }
+
+ private:
+  static AxisValues values(const std::vector<double>& v) {
+    AxisValues out{};
+    for (std::size_t i = 0; i < kMaxAxes; ++i) out[i] = i < v.size() ? fw::per_axis(v, i) : v[0];
+    return out;
   }
 };
 

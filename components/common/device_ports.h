@@ -4,6 +4,7 @@
 // declares its own law input before these (the order of its table's columns) and its signals.
 #pragma once
 
+#include "common/axis_signals.h"
 #include "common/device_integrator.h"
 #include "common/samples.h"
 #include "framework/component.h"
@@ -35,6 +36,14 @@ class DevicePorts {
     force = s.force;
     seq = static_cast<double>(s.command_seq);
   }
+  // The state a restarted incarnation resumes from: what its predecessor last recorded.
+  static model::AxesState recorded(const fw::RecordedState& last, std::size_t axes) {
+    model::AxesState st{};
+    for (std::size_t i = 0; i < axes; ++i) {
+      st[i] = {last.at(axis_name("x", i, axes), 0.0), last.at(axis_name("v", i, axes), 0.0)};
+    }
+    return st;
+  }
   // The round trip the controller's newest command says it measured (0 before any): what the
   // watch on the controller follows. The delayed input's, which the plausibility filter has
   // passed; the cap bounds what any command can claim.
@@ -51,7 +60,8 @@ class DevicePorts {
   fw::In<CommandSample>& command;
   fw::In<CommandSample>& controller_alive;
   fw::Out<DeviceSample>& state;
-  double x = 0.0, v = 0.0, force = 0.0, seq = 0.0;  // the recorded signals
+  AxisValues x{}, v{}, force{};  // the recorded signals
+  double seq = 0.0;
 
  private:
   const DeviceIntegrator& integrator_;

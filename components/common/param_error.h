@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace tether {
 
@@ -37,6 +38,15 @@ inline void require_positive(double v, const std::string& key) {
 }
 inline void require_non_negative(double v, const std::string& key) {
   require(v >= 0.0, key, v, "must be >= 0");
+}
+
+// A per-axis parameter: one value (every axis) or one per axis of the deployment's `axes`.
+inline void require_per_axis(const std::vector<double>& v, std::size_t axes,
+                             const std::string& key) {
+  if (v.size() == 1 || v.size() == axes) return;
+  throw ParamError(key, "has " + std::to_string(v.size()) +
+                            " values: give one (every axis) or one per axis (axes: " +
+                            std::to_string(axes) + ")");
 }
 
 }  // namespace tether

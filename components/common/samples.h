@@ -7,33 +7,40 @@
 
 #include "framework/port.h"
 #include "framework/sample.h"
+#include "model/device_dynamics.h"
 #include "model/teleop_model.h"
 
 namespace tether {
+
+// Every sample carries all axes of one device (the deployment's `axes:`, 1 to kMaxAxes) in
+// fixed arrays: one message, one network path, one round trip for all of them; only the
+// first `axes` entries are meaningful.
+using model::AxisValues;
+using model::kMaxAxes;
 
 // The operator's intent and arm impedance. The hand holds the master, so the arm is
 // coupled to it mechanically: the master integrates the coupled dynamics (eq 3) from this
 // law instead of a force sampled once a period, which would add a lag the paper does not have.
 struct OperatorSample {
   double stamp = 0.0;
-  double fh_star = 0.0;       // intentional force f_h* at stamp [N]
-  double fh_star_rate = 0.0;  // its rate, for a first-order hold over the period [N/s]
-  model::Impedance arm;
+  AxisValues fh_star{};       // intentional force f_h* at stamp, per axis [N]
+  AxisValues fh_star_rate{};  // its rate, for a first-order hold over the period [N/s]
+  std::array<model::Impedance, kMaxAxes> arm{};
 };
 
-// The environment's contact law: a unilateral wall at x = 0 (free space x < 0).
+// The environment's contact law: walls (half-spaces n . x > offset with stiffness and
+// damping); the paper's is one wall at x = 0 (free space x < 0).
 struct EnvironmentSample {
   double stamp = 0.0;
-  double stiffness = 0.0;  // k_e [N/m]
-  double damping = 0.0;    // b_e [N s/m]
+  model::Walls walls;
 };
 
 // One controller command: both device forces, its sequence number and send stamp.
 struct CommandSample {
   std::uint64_t seq = 0;
   double sent_at = 0.0;  // controller clock
-  double f_cs = 0.0;     // slave command [N]
-  double f_cm = 0.0;     // master command [N]
+  AxisValues f_cs{};     // slave command, per axis [N]
+  AxisValues f_cm{};     // master command, per axis [N]
   // The round trip the controller measured when it sent this [s] (0: none yet). A device's
   // watch on its controller follows it (framework/safety.h, AgeBound), within a cap.
   double round_trip = 0.0;
@@ -46,9 +53,9 @@ using DeliveredCommand = fw::Arrival<CommandSample>;
 // What a device publishes each period.
 struct DeviceSample {
   double stamp = 0.0;  // sample time, device clock
-  double x = 0.0;      // position [m]
-  double v = 0.0;      // velocity [m/s]
-  double force = 0.0;  // measured interaction force: f_h (master) or f_e (slave) [N]
+  AxisValues x{};      // position, per axis [m]
+  AxisValues v{};      // velocity [m/s]
+  AxisValues force{};  // measured interaction force: f_h (master) or f_e (slave) [N]
   // Echo of the command in force at `stamp` (docs/design/controller-math.md,
   // "Sub-sample stamps").
   bool has_command = false;

@@ -5,11 +5,15 @@
 // running on held inputs, as through any gap; a long one (a device died) freezes it, since
 // the commands in flight stop meaning anything, and on recovery it restarts from the new
 // measurements, keeping what it learnt. While safe, its commands carry no force.
+#include "common/axis_signals.h"
+#include "common/param_error.h"
 #include "controller/adaptive_mpc_params.h"
 #include "controller/controller.h"
 #include "controller/recorded_inputs.h"
 #include "framework/registry.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -24,7 +28,7 @@ class AdaptiveMpcComponent : public fw::Component {
  public:
   using Params = AdaptiveMpcParams;
   AdaptiveMpcComponent(const AdaptiveMpcParams& p, fw::Setup& s)
-      : controller_(p.controller(s.period_s())),
+      : controller_(p.controller(s.period_s(), s.axes())),
         master_(s.input<DeviceSample>("master", kMeasurement, "the master's state, delayed")),
         slave_(s.input<DeviceSample>("slave", kMeasurement, "the slave's state, delayed")),
         master_alive_(s.input<DeviceSample>("master_alive", fw::InputPolicy::watch(),
@@ -36,6 +40,10 @@ class AdaptiveMpcComponent : public fw::Component {
         command_(s.output<CommandSample>("command", "f_cs and f_cm, stamped and numbered")),
         record_inputs_(p.record_inputs) {
     s.phase(0.5);
+    if (record_inputs_ && s.axes() > 1) {
+      throw ParamError("record_inputs", "records one axis only (the deployment has axes: " +
+                                            std::to_string(s.axes()) + ")");
+    }
     declare_signals(s);
     if (record_inputs_) inputs_.declare(s);
   }
@@ -74,7 +82,10 @@ class AdaptiveMpcComponent : public fw::Component {
       tm.identifying = false;
       if (record_inputs_) inputs_.capture(nullptr, nullptr, true, true, suspended_since);
     }
-    if (tick.safe) cmd.f_cm = cmd.f_cs = 0.0;  // devices in safe mode ignore them anyway
+    if (tick.safe) {  // devices in safe mode ignore them anyway
+      cmd.f_cm.fill(0.0);
+      cmd.f_cs.fill(0.0);
+    }
     // The round trip of the newest measurement. Between measurements t - m grows by a period
     // a period: followed, a dead slave's silence would raise its own watch's bound to the cap.
     if (tm.active && tm.sample_stamp > rt_stamp_) {
@@ -90,13 +101,16 @@ class AdaptiveMpcComponent : public fw::Component {
   // again from θ̂_init (1/M2 at twice the slave's) made the loop oscillate at a 0.2 s round
   // trip and diverge 4.8 s after a kill in the one-hour soak.
   void resume(const fw::RecordedState& last) override {
-    model::Theta theta;
-    for (int i = 0; i < 7; ++i) {
-      const double v = last.at("theta" + std::to_string(i + 1), std::nan(""));
-      if (!std::isfinite(v)) return;  // nothing usable recorded: start afresh
-      theta(i) = v;
+    const std::size_t n = controller_.axes();
+    std::array<model::Theta, kMaxAxes> theta;
+    for (std::size_t a = 0; a < n; ++a) {
+      for (int i = 0; i < 7; ++i) {
+        const double v = last.at(axis_name("theta" + std::to_string(i + 1), a, n), std::nan(""));
+        if (!std::isfinite(v)) return;  // nothing usable recorded: start afresh
+        theta[a](i) = v;
+      }
     }
-    controller_.resume(theta, last.t);
+    controller_.resume(theta.data(), last.t);
   }
 
   // What the newest measurement gave (held through a gap and a freeze): its watches on the
@@ -108,14 +122,23 @@ class AdaptiveMpcComponent : public fw::Component {
     return {{"measurement_held", rt.held},
             {"stamp_non_monotonic", rt.non_monotonic},
             {"stamp_from_future", rt.from_future},
-            {"singular_input_holds", controller_.core().held_count()}};
+            {"singular_input_holds", held_count()}};
   }
   fw::Diagnostics diagnose() const override {
-    return {{"window_product_drift", controller_.core().window_product_drift()},
-            {"theta_bound_excess", controller_.core().theta_bound_excess()}};
+    double drift = 0.0, excess = 0.0;  // the worst axis'
+    for (std::size_t i = 0; i < controller_.axes(); ++i) {
+      drift = std::max(drift, controller_.core(i).window_product_drift());
+      excess = std::max(excess, controller_.core(i).theta_bound_excess());
+    }
+    return {{"window_product_drift", drift}, {"theta_bound_excess", excess}};
   }
 
  private:
+  std::uint64_t held_count() const {
+    std::uint64_t n = 0;
+    for (std::size_t i = 0; i < controller_.axes(); ++i) n += controller_.core(i).held_count();
+    return n;
+  }
   // Delayed measurements: stale ones (beyond what the channel's delay explains) put the
   // controller in safe mode; a device in safe mode does not (the controller pauses
   // identification instead, see step()).
@@ -126,10 +149,12 @@ class AdaptiveMpcComponent : public fw::Component {
     using fw::SignalLimit;
     // What a replay compares is written exactly when the inputs are recorded.
     const SignalFormat out = record_inputs_ ? SignalFormat::kExact : SignalFormat::kReal;
+    const std::size_t n = s.axes();
     s.signal("active", "", "1 once both devices echo a command and the core runs", &active_,
              SignalFormat::kFlag);
-    s.signal("f_cs", "N", "command to the slave", &f_cs_, out, SignalLimit::kCommand);
-    s.signal("f_cm", "N", "command to the master", &f_cm_, out, SignalLimit::kCommand);
+    axis_signals(s, "f_cs", "N", "command to the slave", f_cs_.data(), out, SignalLimit::kCommand);
+    axis_signals(s, "f_cm", "N", "command to the master", f_cm_.data(), out,
+                 SignalLimit::kCommand);
     s.signal("d", "s", "measured round trip t - m", &tm_.d);
     s.signal("m", "s", "m_k used by the controller", &tm_.m);
     s.signal("q", "s", "q(t_k): the end of the prediction horizon", &tm_.q);
@@ -143,21 +168,32 @@ class AdaptiveMpcComponent : public fw::Component {
     static const char* const kThetaUnit[7] = {"1/s^2", "1/s", "1/kg", "N/kg",
                                               "1/s^2", "1/s", "1/kg"};
     for (int i = 0; i < 7; ++i) {
-      s.signal("theta" + std::to_string(i + 1), kThetaUnit[i],
-               std::string("estimate of ") + kTheta[i], &theta_[i], out);
+      for (std::size_t a = 0; a < n; ++a) {
+        s.signal(axis_name("theta" + std::to_string(i + 1), a, n), kThetaUnit[i],
+                 std::string("estimate of ") + kTheta[i] + axis_doc(a, n), &theta_[a][i], out);
+      }
     }
-    s.signal("y1", "", "output y1 (27)", &y_[0]);
-    s.signal("y2", "", "output y2 (28)", &y_[1]);
+    for (std::size_t a = 0; a < n; ++a)
+      s.signal(axis_name("y1", a, n), "", "output y1 (27)" + axis_doc(a, n), &y_[a][0]);
+    for (std::size_t a = 0; a < n; ++a)
+      s.signal(axis_name("y2", a, n), "", "output y2 (28)" + axis_doc(a, n), &y_[a][1]);
     s.signal("sample_stamp", "s", "when the slave sample behind m was taken", &tm_.sample_stamp);
     s.signal("lambda", "1/s", "output gain used this step", &tm_.lambda);
     s.signal("identifying", "", "1 while theta adapts", &identifying_, SignalFormat::kFlag);
     // The state it observed (x_m, v_m, x_s, v_s, x_t, v_t of the delayed samples, scaled as
     // eq. (9)) and its prediction at q(t_k): what the controller saw and what it expected.
     for (int i = 0; i < 6; ++i) {
-      const std::string n = std::to_string(i + 1);
-      s.signal("X" + n, "", "observed state X_k(" + n + ")", &tm_.X(i));
-      s.signal("xhat" + n, "", "predicted state at q(t_k), component " + n, &tm_.xhat(i));
+      const std::string c = std::to_string(i + 1);
+      for (std::size_t a = 0; a < n; ++a) {
+        s.signal(axis_name("X" + c, a, n), "", "observed state X_k(" + c + ")" + axis_doc(a, n),
+                 &X_[a][i]);
+        s.signal(axis_name("xhat" + c, a, n), "",
+                 "predicted state at q(t_k), component " + c + axis_doc(a, n), &xhat_[a][i]);
+      }
     }
+  }
+  static std::string axis_doc(std::size_t a, std::size_t n) {
+    return n == 1 ? "" : ", axis " + std::to_string(a);
   }
   void record(const CommandSample& cmd, const ControllerTelemetry& tm) {
     tm_ = tm;
@@ -165,9 +201,16 @@ class AdaptiveMpcComponent : public fw::Component {
     identifying_ = tm.identifying ? 1.0 : 0.0;
     f_cs_ = cmd.f_cs;
     f_cm_ = cmd.f_cm;
-    for (int i = 0; i < 7; ++i) theta_[i] = tm.theta(i);
-    y_[0] = tm.y(0);
-    y_[1] = tm.y(1);
+    for (std::size_t a = 0; a < controller_.axes(); ++a) {
+      const model::Theta& th = tm.theta_of(a);
+      for (int i = 0; i < 7; ++i) theta_[a][i] = th(i);
+      y_[a][0] = tm.y_of(a)(0);
+      y_[a][1] = tm.y_of(a)(1);
+      for (int i = 0; i < 6; ++i) {
+        X_[a][i] = tm.X_of(a)(i);
+        xhat_[a][i] = tm.xhat_of(a)(i);
+      }
+    }
   }
 
   Controller controller_;
@@ -187,9 +230,12 @@ class AdaptiveMpcComponent : public fw::Component {
   // rather than zeros, which read as a delay and theta dropping to 0.
   ControllerTelemetry last_;
   ControllerTelemetry tm_;
-  double active_ = 0.0, identifying_ = 0.0, f_cs_ = 0.0, f_cm_ = 0.0;
-  double theta_[7] = {};
-  double y_[2] = {};
+  double active_ = 0.0, identifying_ = 0.0;
+  AxisValues f_cs_{}, f_cm_{};
+  double theta_[kMaxAxes][7] = {};
+  double y_[kMaxAxes][2] = {};
+  double X_[kMaxAxes][6] = {};
+  double xhat_[kMaxAxes][6] = {};
 };
 
 // The constant-delay controller of the paper's ref. [1]: m = t - d0, nothing measured.

@@ -1,5 +1,8 @@
 #include "controller/adaptive_mpc_params.h"
 
+#include <algorithm>
+
+#include "common/param_error.h"
 #include "framework/impedance.h"
 #include "model/known_delay.h"
 
@@ -62,10 +65,15 @@ void AdaptiveMpcParams::visit(fw::Visit& v) {
         .only_if(delay_model == "known", "only applies to delay_model: known")
         .causal();
   }
-  fw::impedance(v, "master_model", master_model, "the master's known dynamics (default: master:)");
-  fw::impedance(v, "slave_model", slave_model, "the slave's known dynamics (default: slave:)");
-  v.field("initial_command", initial_command, 2, "N",
-          "[f_cs, f_cm] assumed in force before the first step (default: a plant equilibrium)");
+  fw::axis_impedance(v, "master_model", master_model,
+                     "the master's known dynamics, per axis (default: master:)");
+  fw::axis_impedance(v, "slave_model", slave_model,
+                     "the slave's known dynamics, per axis (default: slave:)");
+  v.field("initial_command", initial_command, 0, "N",
+          "[f_cs, f_cm] assumed in force before the first step, or such a pair per axis in "
+          "turn (default: a plant equilibrium)")
+      .rule(initial_command.size() >= 2 && initial_command.size() % 2 == 0,
+            "[f_cs, f_cm], or a pair per axis");
   v.field("max_round_trip_s", max_round_trip_s, "s",
           "the longest round trip commands are kept in flight for (default: the relay's + 50 ms)")
       .positive();
@@ -118,11 +126,27 @@ void AdaptiveMpcParams::visit_schedule(fw::Visit& v) {
       });
 }
 
-ControllerParams AdaptiveMpcParams::controller(double period_s) const {
+ControllerParams AdaptiveMpcParams::controller(double period_s, std::size_t axes) const {
   ControllerParams c;
   c.period_s = period_s;
-  c.known.master = master_model;
-  c.known.slave = slave_model;
+  c.axes = axes;
+  require_per_axis(master_model.mass, axes, "master_model.mass");
+  require_per_axis(master_model.damping, axes, "master_model.damping");
+  require_per_axis(master_model.stiffness, axes, "master_model.stiffness");
+  require_per_axis(slave_model.mass, axes, "slave_model.mass");
+  require_per_axis(slave_model.damping, axes, "slave_model.damping");
+  require_per_axis(slave_model.stiffness, axes, "slave_model.stiffness");
+  const std::size_t pairs = initial_command.size() / 2;
+  require(pairs == 1 || pairs == axes, "initial_command", initial_command.size(),
+          "needs [f_cs, f_cm] or a pair per axis (axes: " + std::to_string(axes) + ")");
+  for (std::size_t i = 0; i < axes; ++i) {
+    c.master_axis[i] = master_model.axis(i);
+    c.slave_axis[i] = slave_model.axis(i);
+    const std::size_t p = pairs == 1 ? 0 : 2 * i;
+    c.u_init_axis[i] << initial_command[p], initial_command[p + 1];
+  }
+  c.known.master = c.master_axis[0];
+  c.known.slave = c.slave_axis[0];
   c.known.tool = tool;
   c.known.alpha_p = alpha_p;
   c.known.alpha_f = alpha_f;
@@ -149,7 +173,14 @@ void AdaptiveMpcParams::validate() const {
                      "delay_model known needs the profile it assumes (the "
                      "six-section form takes the relay's; give known_profile)");
   }
-  controller(1e-3).validate();
+  // The axis count is the deployment's, checked when the component is built; here the lists
+  // only need to agree with one another.
+  std::size_t axes = initial_command.size() / 2;
+  for (const auto* l : {&master_model.mass, &master_model.damping, &master_model.stiffness,
+                        &slave_model.mass, &slave_model.damping, &slave_model.stiffness}) {
+    axes = std::max(axes, l->size());
+  }
+  controller(1e-3, std::min(axes, kMaxAxes)).validate();
 }
 
 }  // namespace tether

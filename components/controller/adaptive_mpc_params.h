@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controller/controller.h"
+#include "framework/impedance.h"
 #include "framework/params.h"
 
 namespace tether {
@@ -27,8 +28,9 @@ struct AdaptiveMpcParams {
   // The plant the controller is told about (the six-section form takes them from master:
   // and slave:), the command assumed in force before the first step [f_cs, f_cm], and the
   // longest round trip it must hold commands in flight for.
-  model::Impedance master_model{1.0, 1.0, 0.0};
-  model::Impedance slave_model{1.0, 1.0, 0.0};
+  // Each per axis; initial_command [f_cs, f_cm] for every axis, or the pairs of each in turn.
+  fw::AxisImpedance master_model{model::Impedance{1.0, 1.0, 0.0}};
+  fw::AxisImpedance slave_model{model::Impedance{1.0, 1.0, 0.0}};
   std::vector<double> initial_command{0.0, 0.0};
   double max_round_trip_s = 0.5;
   // Record what each step took in (both device samples, the refusal, freezing) and its
@@ -37,8 +39,8 @@ struct AdaptiveMpcParams {
 
   void visit(fw::Visit& v);
   void validate() const;  // throws ParamError
-  // What the Controller class takes; `period_s` is the deployment's.
-  ControllerParams controller(double period_s) const;
+  // What the Controller class takes; `period_s` and `axes` are the deployment's.
+  ControllerParams controller(double period_s, std::size_t axes = 1) const;
 
   // Table I with the Γ, bounds and initial estimate of the paper's scenario.
   static model::ControllerGains table_one();

@@ -6,8 +6,19 @@
 #include "common/param_error.h"
 
 namespace tether {
-model::ControllerCoreConfig ControllerParams::core_config() const {
-  const ControllerParams& p = *this;
+ControllerParams ControllerParams::for_axis(std::size_t axis) const {
+  ControllerParams p = *this;
+  p.axes = 1;
+  if (axis > 0) {
+    p.known.master = master_axis[axis];
+    p.known.slave = slave_axis[axis];
+    p.u_init = u_init_axis[axis];
+  }
+  return p;
+}
+
+model::ControllerCoreConfig ControllerParams::core_config(std::size_t axis) const {
+  const ControllerParams p = for_axis(axis);
   model::ControllerCoreConfig c;
   c.known = p.known;
   c.gains = p.gains;
@@ -20,6 +31,12 @@ model::ControllerCoreConfig ControllerParams::core_config() const {
 }
 
 void ControllerParams::validate() const {
+  require(axes >= 1 && axes <= kMaxAxes, "axes", axes,
+          "must be in [1, " + std::to_string(kMaxAxes) + "]");
+  if (axes > 1) {
+    for (std::size_t i = 0; i < axes; ++i) for_axis(i).validate();
+    return;
+  }
   require_positive(period_s, "period_s");
   require_positive(known.tool.mass, "tool.mass");
   require_non_negative(known.tool.damping, "tool.damping");
@@ -88,10 +105,9 @@ void ControllerParams::validate() const {
 }
 
 Controller::Controller(const ControllerParams& params)
-    : params_(params),
-      core_((params.validate(), params.core_config())),
-      round_trip_(params.period_s, params.stamps),
-      tool_(params.known.tool, params.known.alpha_f, params.period_s) {}
+    : params_((params.validate(), params)), round_trip_(params.period_s, params.stamps) {
+  for (std::size_t i = 0; i < params.axes; ++i) axes_.push_back(std::make_unique<Axis>(params, i));
+}
 
 double Controller::predicted_m(double t_k) const {
   switch (params_.delay_model) {
@@ -106,6 +122,72 @@ double Controller::predicted_m(double t_k) const {
   }
 }
 
+// Nothing has made the round trip yet: keep sending the command the devices started with,
+// which is also what the controller's history assumes (docs/design/controller-math.md,
+// "Initial state"). A device that restarted has no command in force either: the core, stepped
+// by one tick at a time, cannot skip these ticks, so it restarts from the measurements once
+// echoes come back; meanwhile the devices get the last command it computed, as a held stream
+// would have left them.
+void Controller::hold(ControllerOutput& out) {
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    const model::AdaptivePredictiveController& core = axes_[i]->core;
+    const model::Vec2 u = core.started() ? core.last().u : params_.for_axis(i).u_init;
+    if (core.started()) restart_pending_ = true;
+    out.command.f_cs[i] = u(0);
+    out.command.f_cm[i] = u(1);
+  }
+  out.telemetry = telemetry_;  // the last step's, marked as not running
+  out.telemetry.active = false;
+  out.telemetry.identifying = false;
+}
+
+// A (re)start of every axis' core from these measurements, keeping what each learnt.
+void Controller::start_axes(long k, const DeviceSample& ms, const DeviceSample& ss) {
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    Axis& a = *axes_[i];
+    a.tool.reset(ms.x[i], ms.v[i], ms.force[i], ss.force[i]);
+    const model::Theta learnt = a.core.started() ? a.core.last().theta : a.resumed_theta;
+    a.core.start(k, a.core.started() || resumed_ ? &learnt : nullptr);
+  }
+}
+
+// The synthesized tool lives on the sample clock too: it advances by the periods the sample
+// moved on, the forces interpolated across them, and stands still on a stale sample (it would
+// otherwise drift under a force nobody measured).
+void Controller::advance_tools(const DeviceSample& ms, const DeviceSample& ss, double& advance) {
+  if (!params_.gains.sample_clock) {
+    for (std::size_t i = 0; i < axes_.size(); ++i) axes_[i]->tool.step(ms.force[i], ss.force[i]);
+    return;
+  }
+  advance = std::max(0.0, ss.stamp - sample_time_);
+  sample_time_ = std::max(sample_time_, ss.stamp);
+  const long n = std::lround(advance / params_.period_s);
+  for (std::size_t ax = 0; ax < axes_.size(); ++ax) {
+    model::VirtualTool& tool = axes_[ax]->tool;
+    const model::Vec2 f0 = tool.force_prev();
+    for (long i = 1; i <= n; ++i) {
+      const double a = static_cast<double>(i) / static_cast<double>(n);
+      tool.step(f0(0) + a * (ms.force[ax] - f0(0)), f0(1) + a * (ss.force[ax] - f0(1)));
+    }
+  }
+}
+
+void Controller::telemetry(const model::ControllerStep& s, std::size_t axis,
+                           const model::Vec6& X) {
+  ControllerTelemetry& tm = telemetry_;
+  if (axis == 0) {
+    tm.X = X;
+    tm.xhat = s.xhat;
+    tm.theta = s.theta;
+    tm.y = s.y;
+  } else {
+    tm.X_more[axis - 1] = X;
+    tm.xhat_more[axis - 1] = s.xhat;
+    tm.theta_more[axis - 1] = s.theta;
+    tm.y_more[axis - 1] = s.y;
+  }
+}
+
 ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   const double t_k = static_cast<double>(k) * params_.period_s;
   ControllerOutput out;
@@ -117,19 +199,7 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   const bool after_outage = !suspended_ || (have && in.master->stamp > suspended_since_ &&
                                             in.slave->stamp > suspended_since_);
   if (!have || !after_outage) {
-    // Nothing has made the round trip yet: keep sending the command the devices started with,
-    // which is also what the controller's history assumes (docs/design/controller-math.md,
-    // "Initial state"). A device that restarted
-    // has no command in force either: the core, stepped by one tick at a time, cannot skip
-    // these ticks, so it restarts from the measurements once echoes come back; meanwhile the
-    // devices get the last command it computed, as a held stream would have left them.
-    const model::Vec2 u = core_.started() ? core_.last().u : params_.u_init;
-    if (core_.started()) restart_pending_ = true;
-    out.command.f_cs = u(0);
-    out.command.f_cm = u(1);
-    out.telemetry = telemetry_;  // the last step's, marked as not running
-    out.telemetry.active = false;
-    out.telemetry.identifying = false;
+    hold(out);
     return out;
   }
   const DeviceSample& ms = *in.master;
@@ -148,67 +218,58 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
   const double m_measured = m_k;
   if (params_.delay_model == DelayModelKind::kConstant) m_k = t_k - params_.constant_delay_s;
 
-  const model::KnownDynamics& kd = params_.known;
   double advance = -1.0;  // the core's "one period"
-  if (!core_.started() || restart_pending_) {
+  if (!axes_[0]->core.started() || restart_pending_) {
     // After a safe-mode restart the history before k holds u_init, which the devices never
     // applied (they held): nothing before this tick may be identified from.
     if (restart_pending_ || resumed_) {
       refused_until_ = std::max(refused_until_, t_k - params_.period_s);
     }
-    tool_.reset(ms.x, ms.v, ms.force, ss.force);
-    const model::Theta learnt = core_.started() ? core_.last().theta : resumed_theta_;
-    core_.start(k, core_.started() || resumed_ ? &learnt : nullptr);
+    start_axes(k, ms, ss);
     restart_pending_ = false;
     resumed_ = false;
     suspended_ = false;
     sample_time_ = ss.stamp;
-  } else if (params_.gains.sample_clock) {
-    // The synthesized tool lives on the sample clock too: it advances by the periods the
-    // sample moved on, the forces interpolated across them, and stands still on a stale
-    // sample (it would otherwise drift under a force nobody measured).
-    advance = std::max(0.0, ss.stamp - sample_time_);
-    sample_time_ = std::max(sample_time_, ss.stamp);
-    const long n = std::lround(advance / params_.period_s);
-    const model::Vec2 f0 = tool_.force_prev();
-    for (long i = 1; i <= n; ++i) {
-      const double a = static_cast<double>(i) / static_cast<double>(n);
-      tool_.step(f0(0) + a * (ms.force - f0(0)), f0(1) + a * (ss.force - f0(1)));
-    }
   } else {
-    tool_.step(ms.force, ss.force);
+    advance_tools(ms, ss, advance);
   }
-  const model::Vec6 X = model::to_state(kd.alpha_p, ms.x, ms.v, ss.x, ss.v, tool_.x(), tool_.v());
   // The echo says which command the slave last applied: once it was sent after the last
   // refused tick, every command in the window behind X_k was applied as the history says.
   const bool identify = !in.commands_refused && m_measured > refused_until_;
-  const model::ControllerStep& s = core_.step(k, X, m_k, advance, identify);
-
-  out.command.f_cs = s.u(0);
-  out.command.f_cm = s.u(1);
+  const double alpha_p = params_.known.alpha_p;
+  const model::ControllerStep* s0 = nullptr;
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    Axis& a = *axes_[i];
+    const model::Vec6 X =
+        model::to_state(alpha_p, ms.x[i], ms.v[i], ss.x[i], ss.v[i], a.tool.x(), a.tool.v());
+    const model::ControllerStep& s = a.core.step(k, X, m_k, advance, identify);
+    out.command.f_cs[i] = s.u(0);
+    out.command.f_cm[i] = s.u(1);
+    telemetry(s, i, X);
+    if (i == 0) s0 = &s;
+  }
+  // What the link shares: the same on every axis (one m_k, one known delay).
   ControllerTelemetry& tm = telemetry_;
   tm.active = true;
-  tm.m = s.m;
+  tm.m = s0->m;
   tm.d = t_k - m_measured;
-  tm.q = s.q_end;
-  tm.qdot = s.qdot;
+  tm.q = s0->q_end;
+  tm.qdot = s0->qdot;
   tm.dd_dt = round_trip_.rate();
   tm.margin = 1.0 - tm.dd_dt;
   tm.model_error = had_estimate ? m_measured - m_pred : 0.0;
-  tm.X = X;
   tm.sample_stamp = ss.stamp;
-  tm.xhat = s.xhat;
-  tm.theta = s.theta;
-  tm.y = s.y;
-  tm.lambda = s.lambda;
+  tm.lambda = s0->lambda;
   tm.identifying = identify;
   out.telemetry = tm;
   return out;
 }
 
-void Controller::resume(const model::Theta& theta, double t_last) {
+void Controller::resume(const model::Theta* theta, double t_last) {
   const model::ControllerGains& g = params_.gains;
-  resumed_theta_ = theta.cwiseMax(g.theta_min).cwiseMin(g.theta_max);
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    axes_[i]->resumed_theta = theta[i].cwiseMax(g.theta_min).cwiseMin(g.theta_max);
+  }
   resumed_ = true;
   suspended_ = true;
   suspended_since_ = t_last;

@@ -2,9 +2,14 @@
 // (synthesising the virtual tool from the delayed forces), measures m_k from the echoed
 // command stamps on its own clock, runs the adaptive predictive controller and stamps the
 // command it sends. Real-time safe after construction.
+//
+// On N axes it runs one core (identifier, predictor, tool) per axis, all on the one link's
+// measured m_k and known q(t): the axes are taken as decoupled (docs/design/multi-axis.md).
 #pragma once
 
+#include <array>
 #include <memory>
+#include <vector>
 
 #include "common/samples.h"
 #include "model/adaptive_controller.h"
@@ -30,8 +35,14 @@ struct ControllerParams {
   double constant_delay_s = 0.0;
   model::Vec2 u_init = model::Vec2::Zero();
   std::shared_ptr<const model::KnownDelay> known_delay;  // required by kKnown
-  void validate() const;                                 // throws ParamError
-  model::ControllerCoreConfig core_config() const;       // what the math layer needs
+  // More axes than one: axis i's devices and initial command (known.master/slave and u_init
+  // are axis 0's).
+  std::size_t axes = 1;
+  std::array<model::Impedance, kMaxAxes> master_axis{}, slave_axis{};
+  std::array<model::Vec2, kMaxAxes> u_init_axis{};
+  void validate() const;                                     // throws ParamError
+  model::ControllerCoreConfig core_config(std::size_t axis = 0) const;  // for the math layer
+  ControllerParams for_axis(std::size_t axis) const;  // a single-axis copy with axis i's plant
 };
 
 struct ControllerInputs {
@@ -60,6 +71,14 @@ struct ControllerTelemetry {
   model::Vec2 y = model::Vec2::Zero();
   double lambda = 0.0;       // output gain λ used this step (scheduled in the robust profile)
   bool identifying = false;  // θ̂ adapted this step (false from a refused command until its echo)
+  // Axes 1 and up (the fields above are axis 0's).
+  std::array<model::Vec6, kMaxAxes - 1> X_more{}, xhat_more{};
+  std::array<model::Theta, kMaxAxes - 1> theta_more{};
+  std::array<model::Vec2, kMaxAxes - 1> y_more{};
+  const model::Vec6& X_of(std::size_t i) const { return i ? X_more[i - 1] : X; }
+  const model::Vec6& xhat_of(std::size_t i) const { return i ? xhat_more[i - 1] : xhat; }
+  const model::Theta& theta_of(std::size_t i) const { return i ? theta_more[i - 1] : theta; }
+  const model::Vec2& y_of(std::size_t i) const { return i ? y_more[i - 1] : y; }
 };
 
 struct ControllerOutput {
@@ -90,18 +109,34 @@ class Controller {
   // last recorded (what it learnt of the plant), from the first measurements of both devices
   // taken after its last row at `t_last`, identifying only once the devices echo one of its
   // own commands. θ̂ is projected into its bounds.
-  void resume(const model::Theta& theta, double t_last);
+  // `theta` per axis (theta[0] for one axis).
+  void resume(const model::Theta* theta, double t_last);
+  void resume(const model::Theta& theta, double t_last) { resume(&theta, t_last); }
 
-  const model::AdaptivePredictiveController& core() const { return core_; }
+  std::size_t axes() const { return axes_.size(); }
+  const model::AdaptivePredictiveController& core(std::size_t axis = 0) const {
+    return axes_[axis]->core;
+  }
   const model::RoundTripEstimator& round_trip() const { return round_trip_; }
 
  private:
+  // One axis' core and the tool it synthesises from that axis' forces.
+  struct Axis {
+    Axis(const ControllerParams& p, std::size_t i)
+        : core(p.core_config(i)), tool(p.known.tool, p.known.alpha_f, p.period_s) {}
+    model::AdaptivePredictiveController core;
+    model::VirtualTool tool;
+    model::Theta resumed_theta = model::Theta::Zero();
+  };
   double predicted_m(double t_k) const;
+  void hold(ControllerOutput& out);
+  void start_axes(long k, const DeviceSample& ms, const DeviceSample& ss);
+  void advance_tools(const DeviceSample& ms, const DeviceSample& ss, double& advance);
+  void telemetry(const model::ControllerStep& s, std::size_t axis, const model::Vec6& X);
 
   ControllerParams params_;
-  model::AdaptivePredictiveController core_;
+  std::vector<std::unique_ptr<Axis>> axes_;
   model::RoundTripEstimator round_trip_;
-  model::VirtualTool tool_;
   double last_slave_stamp_ = -1e300;
   double sample_time_ = 0.0;  // p of the newest sample the identification has used
   ControllerTelemetry telemetry_;
@@ -109,8 +144,7 @@ class Controller {
   bool suspended_ = false;         // restart pending after suspend(): wait for fresh samples
   double suspended_since_ = 0.0;   // samples stamped at or before it are from before the outage
   double refused_until_ = -1e300;  // send time of the newest command the devices refused
-  bool resumed_ = false;           // the first start takes resumed_theta_ (resume())
-  model::Theta resumed_theta_ = model::Theta::Zero();
+  bool resumed_ = false;           // the first start takes each axis' resumed_theta (resume())
 };
 
 }  // namespace tether

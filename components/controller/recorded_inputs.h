@@ -44,9 +44,9 @@ class RecordedInputs {
       has = d ? 1.0 : 0.0;
       if (!d) return;
       stamp = d->stamp;
-      x = d->x;
-      v = d->v;
-      force = d->force;
+      x = d->x[0];  // one axis: record_inputs refuses more
+      v = d->v[0];
+      force = d->force[0];
       has_command = d->has_command ? 1.0 : 0.0;
       seq = static_cast<double>(d->command_seq);
       sent_at = d->command_sent_at;

@@ -18,3 +18,33 @@ inline Checks& impedance(Visit& v, const std::string& key, model::Impedance& z,
 }
 
 }  // namespace tether::fw
+
+namespace tether::fw {
+
+// The same group with a value per axis: each of mass, damping and stiffness one number (every
+// axis) or one per axis.
+struct AxisImpedance {
+  std::vector<double> mass, damping, stiffness;
+  AxisImpedance() = default;
+  explicit AxisImpedance(const model::Impedance& z)
+      : mass{z.mass}, damping{z.damping}, stiffness{z.stiffness} {}
+  model::Impedance axis(std::size_t i) const {
+    return {per_axis(mass, i), per_axis(damping, i), per_axis(stiffness, i)};
+  }
+  bool fits(std::size_t axes) const {
+    return per_axis_fits(mass, axes) && per_axis_fits(damping, axes) &&
+           per_axis_fits(stiffness, axes);
+  }
+};
+
+inline Checks& axis_impedance(Visit& v, const std::string& key, AxisImpedance& z,
+                              const std::string& doc) {
+  return v.raw().group({key, "", doc}, [&z](ParamVisitor& inner) {
+    Visit vi(inner);
+    vi.field("mass", z.mass, kPerAxis, "kg", "mass").required().positive();
+    vi.field("damping", z.damping, kPerAxis, "N s/m", "viscous damping").required().non_negative();
+    vi.field("stiffness", z.stiffness, kPerAxis, "N/m", "stiffness").required().non_negative();
+  });
+}
+
+}  // namespace tether::fw

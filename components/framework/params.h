@@ -118,6 +118,7 @@ class ParamVisitor {
   virtual Checks& field(const FieldInfo& f, bool& v) = 0;
   virtual Checks& field(const FieldInfo& f, std::string& v) = 0;
   // A list of numbers; `size` 0: any length.
+  // size: the list's length; 0: any length; kPerAxis: a number or a list (one per axis).
   virtual Checks& field(const FieldInfo& f, std::vector<double>& v, std::size_t size) = 0;
   // A list of [a, b] pairs (knots, windows).
   virtual Checks& field(const FieldInfo& f, std::vector<std::array<double, 2>>& v) = 0;
@@ -130,6 +131,19 @@ class ParamVisitor {
   // Reading: whether the mapping being visited is in the file (a group may be absent).
   virtual bool present() const { return false; }
 };
+
+// The size of a per-axis field: one number (the same on every axis) or a list of one per
+// axis. The axis count is the deployment's (Setup::axes()); a component checks the length
+// against it when it is built (per_axis_fits), since parameters are read before it.
+inline constexpr std::size_t kPerAxis = static_cast<std::size_t>(-1);
+
+// Axis i of a per-axis field: its only value, or its i-th.
+inline double per_axis(const std::vector<double>& v, std::size_t i) {
+  return v.size() == 1 ? v[0] : v[i];
+}
+inline bool per_axis_fits(const std::vector<double>& v, std::size_t axes) {
+  return v.size() == 1 || v.size() == axes;
+}
 
 // What a Params struct's visit() calls: the visitor plus typed conveniences.
 class Visit {

@@ -17,8 +17,9 @@ namespace tether::fw {
 
 class Setup {
  public:
-  Setup(std::string instance, double period_s, std::shared_ptr<spdlog::logger> log)
-      : instance_(std::move(instance)), period_s_(period_s), log_(std::move(log)) {}
+  Setup(std::string instance, double period_s, std::shared_ptr<spdlog::logger> log,
+        std::size_t axes = 1)
+      : instance_(std::move(instance)), period_s_(period_s), log_(std::move(log)), axes_(axes) {}
   Setup(const Setup&) = delete;
   Setup& operator=(const Setup&) = delete;
 
@@ -51,6 +52,15 @@ class Setup {
 
   const std::string& instance() const { return instance_; }
   double period_s() const { return period_s_; }
+  // The deployment's degrees of freedom (`axes:`, 1 to kMaxAxes): every device sample carries
+  // this many. A component that handles only one throws here when there are more.
+  std::size_t axes() const { return axes_; }
+  void single_axis_only() const {
+    if (axes_ != 1) {
+      throw std::invalid_argument("handles one axis only (the deployment has axes: " +
+                                  std::to_string(axes_) + ")");
+    }
+  }
   spdlog::logger& log() const { return *log_; }
   std::shared_ptr<spdlog::logger> logger() const { return log_; }
 
@@ -84,6 +94,7 @@ class Setup {
   std::string instance_;
   double period_s_;
   std::shared_ptr<spdlog::logger> log_;
+  std::size_t axes_ = 1;
   std::vector<std::unique_ptr<InputPort>> inputs_;
   std::vector<std::unique_ptr<OutputPort>> outputs_;
   std::vector<SignalInfo> signals_;

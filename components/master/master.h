@@ -19,19 +19,24 @@ struct MasterInputs {
 
 class MasterDevice {
  public:
-  MasterDevice(const DeviceParams& params, double t0);
+  // `axes`: how many the device has (the deployment's); the parameters give them.
+  MasterDevice(const DeviceParams& params, std::size_t axes, double t0);
   DeviceSample step(double t, const MasterInputs& in);
   // Restart after the process died: resume from the state recorded at t_last. The next step
   // that has the operator's law first advances across the outage as physics had it: no force
   // rendered (nobody commanded the device), the arm holding the intent it has then.
-  void resume(const model::AxisState& last, double t_last);
+  void resume(const model::AxesState& last, double t_last);
   bool resuming() const { return resume_pending_; }
   const DeviceIntegrator& integrator() const { return integ_; }
   // Refuse implausible commands (common/device_integrator.h) on a loop of this period.
   void check_commands(double period_s) { integ_.set_checks(params_.command_checks(period_s)); }
 
  private:
+  void couple(const OperatorSample* op);  // takes the hand's newest law
+
   DeviceParams params_;
+  std::array<model::Impedance, kMaxAxes> device_{};
+  std::array<model::MasterArmDynamics, kMaxAxes> dyn_{};
   DeviceIntegrator integ_;
   OperatorSample op_;  // the hand's law currently coupled to the device
   bool has_op_ = false;

@@ -10,18 +10,20 @@ class MasterComponent final : public fw::Component {
  public:
   using Params = DeviceParams;
   MasterComponent(const DeviceParams& p, fw::Setup& s)
-      : device_(p, 0.0),
+      : device_(p, s.axes(), 0.0),
         operator_(s.input<OperatorSample>("operator", fw::InputPolicy::hold(),
                                           "the hand's law: intent f_h* and arm impedance")),
         ports_(s, device_.integrator(),
                "position, velocity, hand force f_h and the echo of the command in force") {
+    axes_ = s.axes();
     device_.check_commands(s.period_s());  // what the input's filter applies
-    s.signal("x", "m", "position x_m", &ports_.x, fw::SignalFormat::kReal,
-             fw::SignalLimit::kPosition);
-    s.signal("v", "m/s", "velocity", &ports_.v);
-    s.signal("force", "N", "hand force f_h", &ports_.force);
-    s.signal("fh_star", "N", "the intent f_h* of the hand's law in force (its sample's value)",
-             &fh_star_);
+    axis_signals(s, "x", "m", "position x_m", ports_.x.data(), fw::SignalFormat::kReal,
+                 fw::SignalLimit::kPosition);
+    axis_signals(s, "v", "m/s", "velocity", ports_.v.data());
+    axis_signals(s, "force", "N", "hand force f_h", ports_.force.data());
+    axis_signals(s, "fh_star", "N",
+                 "the intent f_h* of the hand's law in force (its sample's value)",
+                 fh_star_.data());
     s.signal("command_seq", "", "sequence number of the command in force", &ports_.seq);
   }
 
@@ -33,10 +35,14 @@ class MasterComponent final : public fw::Component {
     in.safe = tick.safe;
     const DeviceSample s = device_.step(tick.t, in);
     ports_.publish(s);
-    fh_star_ = in.op ? in.op->fh_star : 0.0;
+    if (in.op) {
+      fh_star_ = in.op->fh_star;
+    } else {
+      fh_star_.fill(0.0);
+    }
   }
   void resume(const fw::RecordedState& last) override {
-    device_.resume({last.at("x", 0.0), last.at("v", 0.0)}, last.t);
+    device_.resume(DevicePorts::recorded(last, axes_), last.t);
   }
   double link_round_trip_s() const override { return ports_.round_trip_s(); }
   fw::Counters counters() const override { return ports_.counters(); }
@@ -45,7 +51,8 @@ class MasterComponent final : public fw::Component {
   MasterDevice device_;
   fw::In<OperatorSample>& operator_;
   DevicePorts ports_;  // after the law input: the table's columns keep their order
-  double fh_star_ = 0.0;
+  AxisValues fh_star_{};
+  std::size_t axes_ = 1;
 };
 
 }  // namespace

@@ -1,18 +1,18 @@
 #include "operator/operator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/param_error.h"
 
 namespace tether {
+namespace {
 
-void OperatorParams::validate() const {
-  require(arm.mass > 0.0, "arm.mass", arm.mass, "must be > 0");
-  require_non_negative(arm.damping, "arm.damping");
-  require_non_negative(arm.stiffness, "arm.stiffness");
-  require(!intent.empty(), "intent", intent.size(), "needs at least one knot");
+void validate_knots(const std::vector<model::Knot>& intent, const std::string& name,
+                    double repeat_s) {
+  require(!intent.empty(), name, intent.size(), "needs at least one knot");
   for (std::size_t i = 0; i < intent.size(); ++i) {
-    const std::string key = "intent[" + std::to_string(i) + "]";
+    const std::string key = name + "[" + std::to_string(i) + "]";
     require(std::isfinite(intent[i].t) && std::isfinite(intent[i].value), key, intent[i].t,
             "must be finite");
     if (i > 0) {
@@ -20,9 +20,8 @@ void OperatorParams::validate() const {
               "knot times must increase strictly (previous " + to_text(intent[i - 1].t) + ")");
     }
   }
-  require_non_negative(repeat_s, "repeat_s");
   if (repeat_s > 0.0) {
-    require(intent.front().t == 0.0, "intent[0]", intent.front().t,
+    require(intent.front().t == 0.0, name + "[0]", intent.front().t,
             "must be at t = 0 when the intent repeats (repeat_s)");
     require(intent.back().t <= repeat_s, "repeat_s", repeat_s,
             "must be >= the last knot's time (" + to_text(intent.back().t) + " s)");
@@ -33,8 +32,39 @@ void OperatorParams::validate() const {
   }
 }
 
-Operator::Operator(const OperatorParams& params) : params_(params), profile_(params.intent) {
-  params_.validate();
+}  // namespace
+
+void OperatorParams::validate(std::size_t axes) const {
+  if (axes == 0) {
+    axes = std::max({arm_axes.mass.size(), arm_axes.damping.size(), arm_axes.stiffness.size()});
+    for (std::size_t i = 1; i < kMaxAxes; ++i) {
+      if (!intent[i].empty()) axes = std::max(axes, i + 1);
+    }
+  }
+  require_per_axis(arm_axes.mass, axes, "arm.mass");
+  require_per_axis(arm_axes.damping, axes, "arm.damping");
+  require_per_axis(arm_axes.stiffness, axes, "arm.stiffness");
+  for (std::size_t i = 0; i < axes; ++i) {
+    const model::Impedance z = arm(i);
+    require(z.mass > 0.0, "arm.mass", z.mass, "must be > 0");
+    require_non_negative(z.damping, "arm.damping");
+    require_non_negative(z.stiffness, "arm.stiffness");
+  }
+  require_non_negative(repeat_s, "repeat_s");
+  for (std::size_t i = 0; i < axes; ++i) validate_knots(intent[i], intent_key(i), repeat_s);
+  for (std::size_t i = axes; i < kMaxAxes; ++i) {
+    require(intent[i].empty(), intent_key(i), "given",
+            "names an axis the deployment does not have (axes: " + std::to_string(axes) + ")");
+  }
+}
+
+Operator::Operator(const OperatorParams& params, std::size_t axes)
+    : params_(params), axes_(axes) {
+  params_.validate(axes);
+  for (std::size_t i = 0; i < axes; ++i) {
+    profiles_.emplace_back(params.intent[i]);
+    law_.arm[i] = params.arm(i);
+  }
 }
 
 double Operator::cycle_time(double t) const {
@@ -42,8 +72,15 @@ double Operator::cycle_time(double t) const {
 }
 
 OperatorSample Operator::step(double t) const {
-  const model::ValueRate f = profile_.at(cycle_time(t));
-  return {t, f.value, f.rate, params_.arm};
+  OperatorSample o = law_;
+  o.stamp = t;
+  const double tc = cycle_time(t);
+  for (std::size_t i = 0; i < axes_; ++i) {
+    const model::ValueRate f = profiles_[i].at(tc);
+    o.fh_star[i] = f.value;
+    o.fh_star_rate[i] = f.rate;
+  }
+  return o;
 }
 
 }  // namespace tether

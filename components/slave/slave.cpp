@@ -4,13 +4,13 @@
 
 namespace tether {
 
-SlaveDevice::SlaveDevice(const DeviceParams& params, double t0)
-    : params_(params),
-      integ_(params.initial_position, params.initial_command, params.substep_s, t0) {
-  params_.validate();
+SlaveDevice::SlaveDevice(const DeviceParams& params, std::size_t axes, double t0)
+    : params_((params.validate(axes), params)),
+      integ_(axes, params.initial_positions(), params.initial_commands(), params.substep_s, t0) {
+  for (std::size_t i = 0; i < axes; ++i) device_[i] = params_.axis(i);
 }
 
-void SlaveDevice::resume(const model::AxisState& last, double t_last) {
+void SlaveDevice::resume(const model::AxesState& last, double t_last) {
   integ_.resume(last, t_last);
   resume_pending_ = true;
 }
@@ -20,40 +20,47 @@ DeviceSample SlaveDevice::step(double t, const SlaveInputs& in) {
     env_ = *in.env;
     has_env_ = true;
   }
-  const model::SlaveWallDynamics dyn{params_.device, env_.stiffness, env_.damping};
+  const std::size_t n = integ_.axes();
+  const model::SlaveWallDynamics dyn{device_.data(), &env_.walls, n};
   const double kx = params_.hold_stiffness, kv = params_.hold_damping;
+  const auto pick = [](const CommandSample& c) -> const AxisValues& { return c.f_cs; };
+  // The safe mode's local PD, holding every axis where it was entered.
+  const auto hold = [&](const model::AxisState* s, double* f) {
+    for (std::size_t i = 0; i < n; ++i) f[i] = -kx * (s[i].x - hold_x_[i]) - kv * s[i].v;
+  };
   if (resume_pending_) {
-    if (!has_env_) return sample(t, dyn);  // the wall's law first: the slave may be touching it
+    if (!has_env_) return sample(t);  // the wall's law first: the slave may be touching it
     // The outage: holding where the last incarnation left it, as its safe mode does.
-    const double x0 = integ_.state().x;
-    integ_.advance(
-        t, nullptr, 0, [](const CommandSample& c) { return c.f_cs; },
-        [&](double, const model::AxisState& s, double) {
-          return dyn.acceleration(s, -kx * (s.x - x0) - kv * s.v);
-        });
-    hold_x_ = x0;
+    for (std::size_t i = 0; i < n; ++i) hold_x_[i] = integ_.state()[i].x;
+    integ_.advance(t, nullptr, 0, pick,
+                   [&](double, const model::AxisState* s, const double*, double* a) {
+                     AxisValues f;
+                     hold(s, f.data());
+                     dyn.acceleration(s, f.data(), a);
+                   });
     holding_ = true;
     resume_pending_ = false;
   }
-  if (in.safe && !holding_) hold_x_ = integ_.state().x;
+  if (in.safe && !holding_) {
+    for (std::size_t i = 0; i < n; ++i) hold_x_[i] = integ_.state()[i].x;
+  }
   holding_ = in.safe;
-  const bool hold = holding_;
-  const double x0 = hold_x_;
-  integ_.advance(
-      t, in.commands, hold ? 0 : in.n_commands, [](const CommandSample& c) { return c.f_cs; },
-      [&](double, const model::AxisState& s, double f) {
-        return dyn.acceleration(s, hold ? -kx * (s.x - x0) - kv * s.v : f);
-      });
-  return sample(t, dyn);
+  const bool holding = holding_;
+  integ_.advance(t, in.commands, holding ? 0 : in.n_commands, pick,
+                 [&](double, const model::AxisState* s, const double* f, double* a) {
+                   if (!holding) return dyn.acceleration(s, f, a);
+                   AxisValues h;
+                   hold(s, h.data());
+                   dyn.acceleration(s, h.data(), a);
+                 });
+  return sample(t);
 }
 
-DeviceSample SlaveDevice::sample(double t, const model::SlaveWallDynamics& dyn) const {
+DeviceSample SlaveDevice::sample(double t) const {
   DeviceSample out;
   out.stamp = t;
-  out.x = integ_.state().x;
-  out.v = integ_.state().v;
-  out.force = dyn.contact_force(integ_.state());
-  integ_.fill_echo(out);
+  integ_.fill(out);
+  model::contact_forces(env_.walls, integ_.axes(), integ_.state().data(), out.force.data());
   return out;
 }
 

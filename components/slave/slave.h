@@ -19,25 +19,27 @@ struct SlaveInputs {
 
 class SlaveDevice {
  public:
-  SlaveDevice(const DeviceParams& params, double t0);
+  // `axes`: how many the device has (the deployment's); the parameters give them.
+  SlaveDevice(const DeviceParams& params, std::size_t axes, double t0);
   DeviceSample step(double t, const SlaveInputs& in);
   // Restart after the process died: resume from the state recorded at t_last. The next step
   // that has the environment's law first advances across the outage as physics had it: the
   // slave holding where it was (its safe mode), against the wall if it was in contact.
-  void resume(const model::AxisState& last, double t_last);
+  void resume(const model::AxesState& last, double t_last);
   bool resuming() const { return resume_pending_; }
   const DeviceIntegrator& integrator() const { return integ_; }
   // Refuse implausible commands (common/device_integrator.h) on a loop of this period.
   void check_commands(double period_s) { integ_.set_checks(params_.command_checks(period_s)); }
 
  private:
-  DeviceSample sample(double t, const model::SlaveWallDynamics& dyn) const;
+  DeviceSample sample(double t) const;
 
   DeviceParams params_;
   DeviceIntegrator integ_;
-  EnvironmentSample env_;
+  std::array<model::Impedance, kMaxAxes> device_{};
+  EnvironmentSample env_;  // no walls until the environment's law arrives: free space
   bool holding_ = false;
-  double hold_x_ = 0.0;
+  AxisValues hold_x_{};
   bool resume_pending_ = false;
   bool has_env_ = false;
 };

@@ -10,16 +10,17 @@ class SlaveComponent final : public fw::Component {
  public:
   using Params = DeviceParams;
   SlaveComponent(const DeviceParams& p, fw::Setup& s)
-      : device_(p, 0.0),
+      : device_(p, s.axes(), 0.0),
         environment_(s.input<EnvironmentSample>("environment", fw::InputPolicy::hold(),
                                                 "the contact law of the environment")),
         ports_(s, device_.integrator(),
                "position, velocity, contact force f_e and the echo of the command in force") {
     device_.check_commands(s.period_s());  // what the input's filter applies
-    s.signal("x", "m", "position x_s", &ports_.x, fw::SignalFormat::kReal,
-             fw::SignalLimit::kPosition);
-    s.signal("v", "m/s", "velocity", &ports_.v);
-    s.signal("force", "N", "contact force f_e", &ports_.force);
+    axes_ = s.axes();
+    axis_signals(s, "x", "m", "position x_s", ports_.x.data(), fw::SignalFormat::kReal,
+                 fw::SignalLimit::kPosition);
+    axis_signals(s, "v", "m/s", "velocity", ports_.v.data());
+    axis_signals(s, "force", "N", "contact force f_e", ports_.force.data());
     s.signal("command_seq", "", "sequence number of the command in force", &ports_.seq);
   }
 
@@ -33,7 +34,7 @@ class SlaveComponent final : public fw::Component {
     ports_.publish(s);
   }
   void resume(const fw::RecordedState& last) override {
-    device_.resume({last.at("x", 0.0), last.at("v", 0.0)}, last.t);
+    device_.resume(DevicePorts::recorded(last, axes_), last.t);
   }
   double link_round_trip_s() const override { return ports_.round_trip_s(); }
   fw::Counters counters() const override { return ports_.counters(); }
@@ -42,6 +43,7 @@ class SlaveComponent final : public fw::Component {
   SlaveDevice device_;
   fw::In<EnvironmentSample>& environment_;
   DevicePorts ports_;  // after the law input: the table's columns keep their order
+  std::size_t axes_ = 1;
 };
 
 }  // namespace

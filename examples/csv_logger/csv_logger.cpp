@@ -47,7 +47,8 @@ class CsvLogger final : public fw::Component {
     if (fd_ < 0 && !failed_) open();
     const DeviceSample* d = in_.newest();
     if (fd_ >= 0 && d) {
-      const double v = which_ == 0 ? d->x : (which_ == 1 ? d->v : d->force);
+      // The first axis (a sketch: a logger of every axis would write a column per axis).
+      const double v = which_ == 0 ? d->x[0] : (which_ == 1 ? d->v[0] : d->force[0]);
       append("%.6f,%.10g\n", tick.t, v);
       rows_ += 1.0;
       if (used_ > sizeof buf_ - 128) flush();

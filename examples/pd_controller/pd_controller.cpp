@@ -5,7 +5,9 @@
 //
 // The whole component: its parameters (declared once: YAML, defaults, units, checks, docs),
 // its ports and signals (declared in the constructor), a step that allocates nothing, and one
-// registration line. It lives outside components/ and nothing else names it.
+// registration line. It lives outside components/ and nothing else names it. It works on any
+// number of axes (the deployment's `axes:`): the law runs on each.
+#include "common/axis_signals.h"
 #include "common/samples.h"
 #include "framework/registry.h"
 
@@ -35,23 +37,27 @@ class PdController final : public fw::Component {
                                       "the master's state, as the network delivers it")),
         slave_(s.input<DeviceSample>("slave", fw::InputPolicy::measurement(),
                                      "the slave's state, as the network delivers it")),
-        command_(s.output<CommandSample>("command", "f_cs and f_cm, numbered")) {
+        command_(s.output<CommandSample>("command", "f_cs and f_cm, numbered")),
+        axes_(s.axes()) {
     s.phase(0.5);  // between the devices' samples, as the paper's controller
-    s.signal("f_cs", "N", "command to the slave", &f_cs_, fw::SignalFormat::kReal,
-             fw::SignalLimit::kCommand);
-    s.signal("f_cm", "N", "command to the master", &f_cm_, fw::SignalFormat::kReal,
-             fw::SignalLimit::kCommand);
-    s.signal("error", "m", "x_m - x_s as the controller sees them", &error_);
+    // One signal per axis: "f_cs" on one axis, "f_cs.0", "f_cs.1", ... on more.
+    axis_signals(s, "f_cs", "N", "command to the slave", f_cs_.data(), fw::SignalFormat::kReal,
+                 fw::SignalLimit::kCommand);
+    axis_signals(s, "f_cm", "N", "command to the master", f_cm_.data(), fw::SignalFormat::kReal,
+                 fw::SignalLimit::kCommand);
+    axis_signals(s, "error", "m", "x_m - x_s as the controller sees them", error_.data());
   }
 
   void step(const fw::Tick& tick) override {
     const DeviceSample* m = master_.newest();
     const DeviceSample* s = slave_.newest();
-    f_cs_ = f_cm_ = error_ = 0.0;
-    if (m && s && !tick.safe) {
-      error_ = m->x - s->x;
-      f_cs_ = clamp(p_.kp * error_ + p_.kd * (m->v - s->v));
-      f_cm_ = clamp(-p_.force_scale * s->force);
+    f_cs_.fill(0.0);
+    f_cm_.fill(0.0);
+    error_.fill(0.0);
+    for (std::size_t i = 0; m && s && !tick.safe && i < axes_; ++i) {
+      error_[i] = m->x[i] - s->x[i];
+      f_cs_[i] = clamp(p_.kp * error_[i] + p_.kd * (m->v[i] - s->v[i]));
+      f_cm_[i] = clamp(-p_.force_scale * s->force[i]);
     }
     // Numbered by the tick and stamped with its time, as the devices expect of a controller
     // (they refuse a command claiming a later time than it arrived at): a restarted
@@ -72,7 +78,8 @@ class PdController final : public fw::Component {
   fw::In<DeviceSample>& master_;
   fw::In<DeviceSample>& slave_;
   fw::Out<CommandSample>& command_;
-  double f_cs_ = 0.0, f_cm_ = 0.0, error_ = 0.0;
+  std::size_t axes_;
+  AxisValues f_cs_{}, f_cm_{}, error_{};
 };
 
 TETHER_COMPONENT(PdController, "controller/pd",

@@ -174,9 +174,9 @@ TEST_F(PaperRun, TheControllerReplaysItsRecordedInputsToTheSameCommandsAndEstima
   const auto device = [&](std::size_t first, std::size_t i) {
     DeviceSample d;
     d.stamp = c[first + 1][i];
-    d.x = c[first + 2][i];
-    d.v = c[first + 3][i];
-    d.force = c[first + 4][i];
+    d.x[0] = c[first + 2][i];
+    d.v[0] = c[first + 3][i];
+    d.force[0] = c[first + 4][i];
     d.has_command = c[first + 5][i] > 0.5;
     d.command_seq = static_cast<std::uint64_t>(c[first + 6][i]);
     d.command_sent_at = c[first + 7][i];
@@ -198,7 +198,7 @@ TEST_F(PaperRun, TheControllerReplaysItsRecordedInputsToTheSameCommandsAndEstima
     ++stepped;
     if (c[1][i] < 0.5) {  // in safe mode the component sends no force
       worst_u = std::max(
-          {worst_u, std::abs(out.command.f_cs - c[5][i]), std::abs(out.command.f_cm - c[6][i])});
+          {worst_u, std::abs(out.command.f_cs[0] - c[5][i]), std::abs(out.command.f_cm[0] - c[6][i])});
     }
     for (int j = 0; j < 7; ++j) {
       worst_theta = std::max(worst_theta, std::abs(out.telemetry.theta(j) - c[7 + j][i]));

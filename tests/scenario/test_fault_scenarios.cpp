@@ -60,7 +60,7 @@ TEST(FaultScenarios, SameFaultsSameRunBitForBit) {
 TEST(OperatorCycle, RepeatsWithoutAJump) {
   const runtime::Deployment d =
       runtime::load_deployment(test::source_path("deployment/soak.yaml"), {});
-  const Operator op(test::operator_params(d));
+  const Operator op(test::operator_params(d), 1);
   ASSERT_EQ(test::operator_params(d).repeat_s, 40.0);
   for (double t : {0.0, 3.3, 21.7, 29.0, 39.999}) {
     EXPECT_NEAR(op.intent_at(t), op.intent_at(t + 40.0), 1e-12) << t;

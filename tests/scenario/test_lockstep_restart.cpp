@@ -155,8 +155,9 @@ TEST_P(LockstepRestart, ResumesWhereTheOutagesPhysicsTookItAndRecovers) {
     if (who == "master") {
       // No rendered force; the hand's intent as the restarted master first hears it (the
       // operator steps later in the tick: its sample of the tick before), held across.
-      const model::MasterArmDynamics dyn{dev.device, test::operator_params(d_).arm};
-      const double fh = Operator(test::operator_params(d_)).step(hit.t[gap] - d_.period_s).fh_star;
+      const model::MasterArmDynamics dyn{dev.axis(0), test::operator_params(d_).arm(0)};
+      const double fh =
+          Operator(test::operator_params(d_), 1).step(hit.t[gap] - d_.period_s).fh_star[0];
       const auto acc = [&](double, const model::AxisState& a) {
         return dyn.acceleration(a, 0.0, fh);
       };
@@ -164,12 +165,14 @@ TEST_P(LockstepRestart, ResumesWhereTheOutagesPhysicsTookItAndRecovers) {
       EXPECT_NEAR(hit.xm[gap], s.x, 1e-9) << "from x = " << hit.xm[gap - 1];
       EXPECT_NEAR(hit.vm[gap], s.v, 1e-9);
     } else {
-      // The hold where it was, against the wall's law.
+      // The hold where it was, against the wall's law: f_e = max(0, k x + b v) for x > 0.
       const auto& env = runtime::params_of<EnvironmentParams>(d_, "environment");
-      const model::SlaveWallDynamics dyn{dev.device, env.stiffness, env.damping};
+      const model::Impedance z = dev.axis(0);
       const double x0 = s.x;
       const auto acc = [&](double, const model::AxisState& a) {
-        return dyn.acceleration(a, -dev.hold_stiffness * (a.x - x0) - dev.hold_damping * a.v);
+        const double fe = a.x > 0.0 ? std::max(0.0, env.stiffness * a.x + env.damping * a.v) : 0.0;
+        const double hold = -dev.hold_stiffness * (a.x - x0) - dev.hold_damping * a.v;
+        return (hold - fe - z.damping * a.v - z.stiffness * a.x) / z.mass;
       };
       for (long i = 0; i < n; ++i) s = model::rk4_step(s, 0.0, dev.substep_s, acc);
       EXPECT_NEAR(hit.xs[gap], s.x, 1e-9) << "from x = " << hit.xs[gap - 1];

@@ -207,7 +207,7 @@ int run(const Options& o) {
   for (long k = 0; std::chrono::steady_clock::now() < end && !stdin_closed(); ++k) {
     if (writer) {
       msg.seq(o.seq_start + static_cast<unsigned long long>(k));
-      msg.f_cs(o.value);
+      msg.f_cs()[0] = o.value;
       if (writer->write(&msg)) ++c.written;
     }
     if (reader) {
@@ -217,7 +217,7 @@ int run(const Options& o) {
           std::printf("FIRST_SAMPLE\n");
           std::fflush(stdout);
         }
-        if (msg.f_cs() != o.expect) ++c.foreign;
+        if (msg.f_cs()[0] != o.expect) ++c.foreign;
       }
       if (o.until > 0 && c.received >= o.until) break;
     }

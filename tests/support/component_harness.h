@@ -56,9 +56,9 @@ class Harness {
 inline DeviceSample device(double x, double v, double force, double stamp = 0.0) {
   DeviceSample d;
   d.stamp = stamp;
-  d.x = x;
-  d.v = v;
-  d.force = force;
+  d.x[0] = x;  // one axis
+  d.v[0] = v;
+  d.force[0] = force;
   return d;
 }
 

@@ -15,18 +15,18 @@ namespace {
 constexpr double kTs = 1e-3;
 
 struct Feed {
-  DeviceIntegrator dev{0.0, 0.0, 1e-4, 0.0};
+  DeviceIntegrator dev{1, {}, {}, 1e-4, 0.0};
   explicit Feed(double limit_n = 0.0) { dev.set_checks({kTs, 0.1, 1.0, limit_n}); }
   // The controller's command k (sent at k Ts, f_cs = f), arriving at `at`.
   void give(std::uint64_t seq, double sent_at, double f, double at) {
     DeliveredCommand c;
     c.sample.seq = seq;
     c.sample.sent_at = sent_at;
-    c.sample.f_cs = f;
+    c.sample.f_cs[0] = f;
     c.header.arrival = at;
     dev.advance(
-        at, &c, 1, [](const CommandSample& s) { return s.f_cs; },
-        [](double, const model::AxisState&, double force) { return force; });
+        at, &c, 1, [](const CommandSample& s) -> const AxisValues& { return s.f_cs; },
+        [](double, const model::AxisState*, const double* f, double* a) { a[0] = f[0]; });
   }
 };
 
@@ -51,7 +51,7 @@ TEST(CommandChecks, AForgedSequenceNumberFromTheFutureIsRefusedAndTheRealOnesGoO
   f.give(1ULL << 40, 1.0, 5.0, 1.011);  // the forged one of the intrusion test: 2^40, 5 N
   EXPECT_EQ(f.dev.refused_implausible(), 1u);
   EXPECT_EQ(f.dev.in_force().seq, 1000u);
-  EXPECT_EQ(f.dev.in_force().force, 1.0);
+  EXPECT_EQ(f.dev.in_force().force[0], 1.0);
   f.give(1001, 1.001, 1.0, 1.012);  // the controller's next: applied, not "older"
   EXPECT_EQ(f.dev.in_force().seq, 1001u);
   EXPECT_EQ(f.dev.rejected_out_of_order(), 0u);
@@ -74,7 +74,7 @@ TEST(CommandChecks, AJumpBeyondTheArrivalGapAStaleSendStampAndAnExcessiveForceAr
   EXPECT_EQ(f.dev.in_force().seq, 1000u);
   f.give(1006, 1.006, -50.0, 3.5);  // genuine, at the force bound: applied
   EXPECT_EQ(f.dev.in_force().seq, 1006u);
-  EXPECT_EQ(f.dev.in_force().force, -50.0);
+  EXPECT_EQ(f.dev.in_force().force[0], -50.0);
 }
 
 // At the input: the forged sample is dropped before it can be the newest, so the genuine
@@ -106,13 +106,13 @@ TEST(CommandChecks, TheInputDropsAForgedCommandBeforeItCountsAsNewest) {
 }
 
 TEST(CommandChecks, WithoutAPeriodNothingIsChecked) {
-  DeviceIntegrator dev(0.0, 0.0, 1e-4, 0.0);
+  DeviceIntegrator dev(1, {}, {}, 1e-4, 0.0);
   DeliveredCommand c;
   c.sample.seq = 1ULL << 40;
   c.header.arrival = 0.5;
   dev.advance(
-      0.5, &c, 1, [](const CommandSample&) { return 0.0; },
-      [](double, const model::AxisState&, double) { return 0.0; });
+      0.5, &c, 1, [](const CommandSample& s) -> const AxisValues& { return s.f_cs; },
+      [](double, const model::AxisState*, const double*, double* a) { a[0] = 0.0; });
   EXPECT_EQ(dev.in_force().seq, 1ULL << 40);
   EXPECT_EQ(dev.refused_implausible(), 0u);
 }

@@ -21,10 +21,10 @@ struct Plant {
   void at(double t) {
     master.has_command = slave.has_command = true;
     master.stamp = slave.stamp = t - kEchoLag / 2;
-    master.x = -0.05 + 0.01 * std::sin(t);
-    slave.x = master.x + 1e-4 * std::cos(3 * t);
-    master.v = slave.v = 0.01 * std::cos(t);
-    master.force = 0.2 * std::sin(2 * t);
+    master.x[0] = -0.05 + 0.01 * std::sin(t);
+    slave.x[0] = master.x[0] + 1e-4 * std::cos(3 * t);
+    master.v[0] = slave.v[0] = 0.01 * std::cos(t);
+    master.force[0] = 0.2 * std::sin(2 * t);
     master.command_sent_at = slave.command_sent_at = t - kEchoLag;
     master.command_applied_at = slave.command_applied_at = t - kEchoLag / 2;
   }
@@ -56,7 +56,7 @@ TEST_F(ControllerRefused, ThetaHoldsUntilTheEchoPassesTheLastRefusedTick) {
     out = step(k, true);
     ASSERT_FALSE(out.telemetry.identifying) << "k = " << k;
     ASSERT_EQ(out.telemetry.theta, held) << "k = " << k;
-    ASSERT_TRUE(std::isfinite(out.command.f_cm) && std::isfinite(out.command.f_cs));
+    ASSERT_TRUE(std::isfinite(out.command.f_cm[0]) && std::isfinite(out.command.f_cs[0]));
   }
   // Accepted again, but the echo still shows commands sent before tick 1699: still held.
   long resumed = -1;
@@ -82,16 +82,16 @@ TEST_F(ControllerRefused, ADeviceWithoutACommandInForcePausesTheCoreWhichThenRes
   for (long k = 0; k < 1000; ++k) out = step(k, false);
   ASSERT_TRUE(out.telemetry.active);
   const model::Theta learnt = out.telemetry.theta;
-  const double f_cs = out.command.f_cs;
+  const double f_cs = out.command.f_cs[0];
   for (long k = 1000; k < 1050; ++k) {
     plant_.at(static_cast<double>(k) * kTs);
     plant_.slave.has_command = false;  // the restarted slave
     out = controller_.step(k, {&plant_.master, &plant_.slave, true});
-    EXPECT_EQ(out.command.f_cs, f_cs) << "the last command, held";
+    EXPECT_EQ(out.command.f_cs[0], f_cs) << "the last command, held";
   }
   for (long k = 1050; k < 1200; ++k) out = step(k, false);  // would abort on a skipped tick
   EXPECT_TRUE(out.telemetry.active);
-  EXPECT_TRUE(std::isfinite(out.command.f_cs));
+  EXPECT_TRUE(std::isfinite(out.command.f_cs[0]));
   EXPECT_GT(controller_.core().last().k, 1100);
   EXPECT_EQ(learnt.size(), out.telemetry.theta.size());
 }
@@ -126,7 +126,7 @@ TEST_F(ControllerRefused, ARestartAfterSafeModeWaitsForSamplesTakenAfterTheOutag
   ControllerOutput out;
   for (long k = 0; k < 1000; ++k) out = step(k, false);
   ASSERT_TRUE(out.telemetry.active);
-  ASSERT_NE(out.command.f_cs, 0.0);
+  ASSERT_NE(out.command.f_cs[0], 0.0);
   const long before = controller_.core().last().k;
   const CommandSample last = out.command;
   plant_.at(0.99);
@@ -135,8 +135,8 @@ TEST_F(ControllerRefused, ARestartAfterSafeModeWaitsForSamplesTakenAfterTheOutag
   for (long k = 1500; k < 1600; ++k) {
     plant_.at(static_cast<double>(k) * kTs);
     out = controller_.step(k, {&dead_master, &plant_.slave, false});
-    ASSERT_EQ(out.command.f_cs, last.f_cs) << "k = " << k;
-    ASSERT_EQ(out.command.f_cm, last.f_cm) << "k = " << k;
+    ASSERT_EQ(out.command.f_cs[0], last.f_cs[0]) << "k = " << k;
+    ASSERT_EQ(out.command.f_cm[0], last.f_cm[0]) << "k = " << k;
   }
   EXPECT_EQ(controller_.core().last().k, before) << "the core waited";
   out = step(1600, false);  // the new master's first sample

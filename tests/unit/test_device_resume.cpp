@@ -15,24 +15,45 @@ constexpr double kTs = 1e-3;
 
 DeviceParams device_params() {
   DeviceParams p;
-  p.device = {1.0, 1.0, 0.0};
-  p.initial_position = -0.05;
+  p.mass = {1.0};
+  p.damping = {1.0};
+  p.stiffness = {0.0};
+  p.initial_position = {-0.05};
   return p;
 }
 
 OperatorSample pushing_operator(double t) {
   OperatorSample op;
   op.stamp = t;
-  op.fh_star = 2.0;  // a steady push: the outage's law is then known exactly
-  op.fh_star_rate = 0.0;
-  op.arm = {0.35, 5.0, 5.0};
+  op.fh_star[0] = 2.0;  // a steady push: the outage's law is then known exactly
+  op.fh_star_rate[0] = 0.0;
+  op.arm[0] = {0.35, 5.0, 5.0};
   return op;
+}
+
+// The paper's wall at x = 0, one axis.
+EnvironmentSample wall(double t, double stiffness, double damping) {
+  EnvironmentSample e;
+  e.stamp = t;
+  e.walls.count = 1;
+  e.walls.wall[0].normal[0] = 1.0;
+  e.walls.wall[0].stiffness = stiffness;
+  e.walls.wall[0].damping = damping;
+  return e;
+}
+
+model::AxesState one_axis(double x, double v) {
+  model::AxesState s{};
+  s[0] = {x, v};
+  return s;
 }
 
 // Drives a slave into the wall with a constant command for `until` seconds.
 SlaveDevice slave_in_contact(double until, const EnvironmentSample& env, DeviceSample& last) {
-  SlaveDevice s(device_params(), 0.0);
-  DeliveredCommand push{{1, 0.0, 3.0, 0.0}, {0, false, 0.0}};
+  SlaveDevice s(device_params(), 1, 0.0);
+  DeliveredCommand push;
+  push.sample.seq = 1;
+  push.sample.f_cs[0] = 3.0;
   for (long k = 0; k * kTs <= until + 1e-12; ++k) {
     SlaveInputs in;
     in.env = &env;
@@ -44,13 +65,13 @@ SlaveDevice slave_in_contact(double until, const EnvironmentSample& env, DeviceS
 }
 
 TEST(DeviceResume, ARestartedSlaveHoldsWhereItWasAcrossTheOutageLikeAnUninterruptedHold) {
-  const EnvironmentSample env{0.0, 1000.0, 10.0};
+  const EnvironmentSample env = wall(0.0, 1000.0, 10.0);
   DeviceSample last;
   SlaveDevice uninterrupted = slave_in_contact(2.0, env, last);
-  ASSERT_GT(last.x, 0.0) << "the scenario must be in contact";
+  ASSERT_GT(last.x[0], 0.0) << "the scenario must be in contact";
   // The restarted process: the last recorded row is (x, v) at t = 2 s; it joins at 2.5 s.
-  SlaveDevice restarted(device_params(), 0.0);
-  restarted.resume({last.x, last.v}, last.stamp);
+  SlaveDevice restarted(device_params(), 1, 0.0);
+  restarted.resume(one_axis(last.x[0], last.v[0]), last.stamp);
   SlaveInputs in;
   in.env = &env;
   in.safe = true;
@@ -58,41 +79,41 @@ TEST(DeviceResume, ARestartedSlaveHoldsWhereItWasAcrossTheOutageLikeAnUninterrup
   // The same outage without the kill: the slave in its safe mode (hold), tick by tick.
   DeviceSample held;
   for (long k = 2001; k <= 2500; ++k) held = uninterrupted.step(static_cast<double>(k) * kTs, in);
-  EXPECT_NEAR(joined.x, held.x, 1e-12);
-  EXPECT_NEAR(joined.v, held.v, 1e-12);
-  EXPECT_NEAR(joined.force, held.force, 1e-9);
-  EXPECT_LT(std::abs(joined.x - last.x), 0.01) << "held near where it was, not teleported";
+  EXPECT_NEAR(joined.x[0], held.x[0], 1e-12);
+  EXPECT_NEAR(joined.v[0], held.v[0], 1e-12);
+  EXPECT_NEAR(joined.force[0], held.force[0], 1e-9);
+  EXPECT_LT(std::abs(joined.x[0] - last.x[0]), 0.01) << "held near where it was, not teleported";
   EXPECT_FALSE(joined.has_command) << "no command is in force after a restart";
 }
 
 TEST(DeviceResume, ARestartedSlaveWaitsForTheWallsLawBeforeIntegratingTheOutage) {
-  SlaveDevice restarted(device_params(), 0.0);
-  restarted.resume({0.004, 0.0}, 1.0);
+  SlaveDevice restarted(device_params(), 1, 0.0);
+  restarted.resume(one_axis(0.004, 0.0), 1.0);
   SlaveInputs none;
   none.safe = true;
   const DeviceSample waiting = restarted.step(1.2, none);
-  EXPECT_EQ(waiting.x, 0.004);
+  EXPECT_EQ(waiting.x[0], 0.004);
   EXPECT_TRUE(restarted.resuming());
-  const EnvironmentSample env{1.2, 1000.0, 10.0};
+  const EnvironmentSample env = wall(1.2, 1000.0, 10.0);
   SlaveInputs in;
   in.env = &env;
   in.safe = true;
   const DeviceSample joined = restarted.step(1.201, in);
   EXPECT_FALSE(restarted.resuming());
-  EXPECT_GT(joined.force, 0.0) << "in contact with the wall it knows of now";
+  EXPECT_GT(joined.force[0], 0.0) << "in contact with the wall it knows of now";
 }
 
 TEST(DeviceResume, ARestartedMasterMovesWithTheHandAcrossTheOutageAndRendersNoForce) {
   const OperatorSample op = pushing_operator(0.0);
-  MasterDevice uninterrupted(device_params(), 0.0);
+  MasterDevice uninterrupted(device_params(), 1, 0.0);
   DeviceSample last;
   for (long k = 0; k <= 1000; ++k) {
     MasterInputs in;
     in.op = &op;
     last = uninterrupted.step(static_cast<double>(k) * kTs, in);
   }
-  MasterDevice restarted(device_params(), 0.0);
-  restarted.resume({last.x, last.v}, last.stamp);
+  MasterDevice restarted(device_params(), 1, 0.0);
+  restarted.resume(one_axis(last.x[0], last.v[0]), last.stamp);
   const OperatorSample now = pushing_operator(1.7);
   MasterInputs in;
   in.op = &now;
@@ -100,19 +121,19 @@ TEST(DeviceResume, ARestartedMasterMovesWithTheHandAcrossTheOutageAndRendersNoFo
   const DeviceSample joined = restarted.step(1.7, in);
   DeviceSample moved;
   for (long k = 1001; k <= 1700; ++k) moved = uninterrupted.step(static_cast<double>(k) * kTs, in);
-  EXPECT_NEAR(joined.x, moved.x, 1e-12);
-  EXPECT_NEAR(joined.v, moved.v, 1e-12);
-  EXPECT_NEAR(joined.force, moved.force, 1e-9);
-  EXPECT_GT(joined.x, last.x) << "the hand pushed it on";
+  EXPECT_NEAR(joined.x[0], moved.x[0], 1e-12);
+  EXPECT_NEAR(joined.v[0], moved.v[0], 1e-12);
+  EXPECT_NEAR(joined.force[0], moved.force[0], 1e-9);
+  EXPECT_GT(joined.x[0], last.x[0]) << "the hand pushed it on";
 }
 
 TEST(DeviceResume, ARestartedMasterDoesNotMoveBeforeItHasTheOperatorsLaw) {
-  MasterDevice restarted(device_params(), 0.0);
-  restarted.resume({-0.021, 0.01}, 1084.99);
+  MasterDevice restarted(device_params(), 1, 0.0);
+  restarted.resume(one_axis(-0.021, 0.01), 1084.99);
   MasterInputs none;
   none.safe = true;
   const DeviceSample waiting = restarted.step(1087.2, none);
-  EXPECT_EQ(waiting.x, -0.021);
+  EXPECT_EQ(waiting.x[0], -0.021);
   EXPECT_TRUE(restarted.resuming());
 }
 

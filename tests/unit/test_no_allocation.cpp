@@ -35,23 +35,23 @@ TEST(NoAllocation, ControllerStepNeverAllocates) {
   Controller controller(test::controller_params(d));
   DeviceSample master, slave;
   master.has_command = slave.has_command = true;
-  master.x = slave.x = -0.05;
+  master.x[0] = slave.x[0] = -0.05;
   long allocations_in_step = 0;
   for (long k = 0; k < 3000; ++k) {
     const double t = static_cast<double>(k) * 1e-3;
     // A plausible moving plant, echoing the command sent 60 ms earlier.
     master.stamp = slave.stamp = t - 0.03;
-    master.x = -0.05 + 0.01 * std::sin(t);
-    slave.x = master.x + 1e-4 * std::cos(3 * t);
-    master.v = 0.01 * std::cos(t);
-    slave.v = master.v;
-    master.force = 0.2 * std::sin(2 * t);
+    master.x[0] = -0.05 + 0.01 * std::sin(t);
+    slave.x[0] = master.x[0] + 1e-4 * std::cos(3 * t);
+    master.v[0] = 0.01 * std::cos(t);
+    slave.v[0] = master.v[0];
+    master.force[0] = 0.2 * std::sin(2 * t);
     master.command_sent_at = slave.command_sent_at = t - 0.06;
     master.command_applied_at = slave.command_applied_at = t - 0.03;
     const long before = g_allocations.load();
     const ControllerOutput out = controller.step(k, {&master, &slave});
     allocations_in_step += g_allocations.load() - before;
-    ASSERT_TRUE(std::isfinite(out.command.f_cm));
+    ASSERT_TRUE(std::isfinite(out.command.f_cm[0]));
   }
   EXPECT_EQ(allocations_in_step, 0);
   EXPECT_TRUE(controller.core().started());

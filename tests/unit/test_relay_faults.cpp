@@ -139,15 +139,15 @@ TEST(RelayFaults, ReorderingIsRefusedByTheDevice) {
   std::size_t inversions = 0;
   for (std::size_t i = 1; i < out.size(); ++i) inversions += out[i].seq < out[i - 1].seq ? 1 : 0;
   EXPECT_GT(inversions, 200u);
-  DeviceIntegrator dev(0.0, 0.0, 1e-4, 0.0);
+  DeviceIntegrator dev(1, {}, {}, 1e-4, 0.0);
   std::uint64_t in_force = 0;
   for (const Out& o : out) {
     DeliveredCommand c;
     c.sample.seq = o.seq;
     c.header.arrival = o.arrival;
     dev.advance(
-        o.arrival, &c, 1, [](const CommandSample&) { return 0.0; },
-        [](double, const model::AxisState&, double) { return 0.0; });
+        o.arrival, &c, 1, [](const CommandSample& s) -> const AxisValues& { return s.f_cs; },
+        [](double, const model::AxisState*, const double*, double* a) { a[0] = 0.0; });
     EXPECT_GE(dev.in_force().seq, in_force);
     in_force = dev.in_force().seq;
   }

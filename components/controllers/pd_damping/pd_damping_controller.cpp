@@ -19,6 +19,7 @@ class PdDampingController final : public fw::Component {
         remote_(s.input<DeviceSample>("remote", fw::InputPolicy::measurement(),
                                       "the other side's device, as the network delivers it")),
         command_(s.output<CommandSample>("command", "this side's force, numbered by the tick")) {
+    s.single_axis_only();  // one axis: its law is written for one
     s.phase(0.5);  // after this side's device sampled (phase 0), read within the tick
     s.signal("force", "N", "the command to this side's device", &out_.force,
              fw::SignalFormat::kReal, fw::SignalLimit::kCommand);
@@ -31,13 +32,13 @@ class PdDampingController final : public fw::Component {
     const DeviceSample* other = remote_.newest();
     // Safe mode, or the other side not heard from yet: no force (a slave in safe mode holds
     // itself; a master renders nothing).
-    out_ = (own && other && !tick.safe) ? pd_damping(gains_, own->x, own->v, other->x)
+    out_ = (own && other && !tick.safe) ? pd_damping(gains_, own->x[0], own->v[0], other->x[0])
                                         : PdDampingForce{};
     // Numbered by the tick and stamped with its time, as the devices expect of a controller.
     CommandSample c;
     c.seq = static_cast<std::uint64_t>(tick.k);
     c.sent_at = tick.t;
-    (master_side_ ? c.f_cm : c.f_cs) = out_.force;
+    (master_side_ ? c.f_cm : c.f_cs)[0] = out_.force;
     command_.write(c);
   }
 

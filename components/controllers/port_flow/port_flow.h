@@ -26,7 +26,7 @@ struct PortFlow {
 // first sample), the force at its port, its wave and its cumulative energy.
 inline PortFlow flow_at(const fw::Tick& tick, const DeviceSample* device, double force, double wave,
                         double energy) {
-  return {tick.t, device ? device->x : 0.0, device ? device->v : 0.0, force, wave, energy};
+  return {tick.t, device ? device->x[0] : 0.0, device ? device->v[0] : 0.0, force, wave, energy};
 }
 
 // The command a side gives its own device, numbered by the tick and stamped with its time as
@@ -35,8 +35,8 @@ inline CommandSample command_at(const fw::Tick& tick, double f_cm, double f_cs) 
   CommandSample c;
   c.seq = static_cast<std::uint64_t>(tick.k);
   c.sent_at = tick.t;
-  c.f_cm = f_cm;
-  c.f_cs = f_cs;
+  c.f_cm[0] = f_cm;  // one axis: these controllers refuse more (fw::Setup::single_axis_only)
+  c.f_cs[0] = f_cs;
   return c;
 }
 

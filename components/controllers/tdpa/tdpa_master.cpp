@@ -24,6 +24,7 @@ class TdpaMaster final : public fw::Component {
                                    "the slave's force and inflow")),
         command_(s.output<CommandSample>("command", "f_cm for the master (direct)")),
         flow_out_(s.output<PortFlow>("flow_out", "the master's motion and inflow energy")) {
+    s.single_axis_only();  // one axis: its law is written for one
     s.phase(0.5);
     s.signal("f_cm", "N", "force on the master", &f_cm_, fw::SignalFormat::kReal,
              fw::SignalLimit::kCommand);
@@ -40,7 +41,7 @@ class TdpaMaster final : public fw::Component {
     double f = 0.0;
     if (m && in && !tick.safe)
       f = std::clamp(-p_.force_scale * in->force, -p_.max_force_n, p_.max_force_n);
-    const auto r = po_.step(f, m ? m->v : 0.0, remote_in, dt_, p_.passivity_control);
+    const auto r = po_.step(f, m ? m->v[0] : 0.0, remote_in, dt_, p_.passivity_control);
     f_cm_ = r.force;
     alpha_ = r.damping;
     in_ = po_.energy_in();

@@ -24,6 +24,7 @@ class TdpaSlave final : public fw::Component {
                                    "the master's motion and inflow")),
         command_(s.output<CommandSample>("command", "f_cs for the slave (direct)")),
         flow_out_(s.output<PortFlow>("flow_out", "the slave's force and inflow energy")) {
+    s.single_axis_only();  // one axis: its law is written for one
     s.phase(0.5);
     s.signal("f_cs", "N", "force on the slave", &f_cs_, fw::SignalFormat::kReal,
              fw::SignalLimit::kCommand);
@@ -39,10 +40,10 @@ class TdpaSlave final : public fw::Component {
     const double remote_in = in ? in->energy : 0.0;
     double f = 0.0;
     if (s && in && !tick.safe) {
-      f = std::clamp(p_.kp * (in->position - s->x) + p_.kd * (in->velocity - s->v), -p_.max_force_n,
+      f = std::clamp(p_.kp * (in->position - s->x[0]) + p_.kd * (in->velocity - s->v[0]), -p_.max_force_n,
                      p_.max_force_n);
     }
-    const auto r = po_.step(f, s ? s->v : 0.0, remote_in, dt_, p_.passivity_control);
+    const auto r = po_.step(f, s ? s->v[0] : 0.0, remote_in, dt_, p_.passivity_control);
     f_cs_ = r.force;
     alpha_ = r.damping;
     in_ = po_.energy_in();

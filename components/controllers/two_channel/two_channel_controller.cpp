@@ -4,7 +4,7 @@ namespace tether::controllers {
 
 namespace {
 DeviceView view(const DeviceSample& d) {
-  return {d.x, d.v, d.force};
+  return {d.x[0], d.v[0], d.force[0]};  // one axis (single_axis_only)
 }
 }  // namespace
 
@@ -17,6 +17,7 @@ TwoChannelController::TwoChannelController(const TwoChannelGains& gains, TwoChan
       slave_(s.input<DeviceSample>("slave", fw::InputPolicy::measurement(),
                                    "the slave's state, as the network delivers it")),
       command_(s.output<CommandSample>("command", "f_cs and f_cm, numbered by the tick")) {
+  s.single_axis_only();
   s.phase(0.5);  // between the devices' samples, as the paper's controller
   s.signal("f_cs", "N", "command to the slave", &out_.f_cs, fw::SignalFormat::kReal,
            fw::SignalLimit::kCommand);
@@ -36,8 +37,8 @@ void TwoChannelController::step(const fw::Tick& tick) {
   CommandSample c;
   c.seq = static_cast<std::uint64_t>(tick.k);
   c.sent_at = tick.t;
-  c.f_cs = out_.f_cs;
-  c.f_cm = out_.f_cm;
+  c.f_cs[0] = out_.f_cs;
+  c.f_cm[0] = out_.f_cm;
   command_.write(c);
 }
 

@@ -22,6 +22,7 @@ class WaveMaster final : public fw::Component {
                                    "the wave v from the slave's side")),
         command_(s.output<CommandSample>("command", "f_cm for the master (direct)")),
         wave_out_(s.output<PortFlow>("wave_out", "the wave u to the slave's side")) {
+    s.single_axis_only();  // one axis: its law is written for one
     s.phase(0.5);
     s.signal("f_cm", "N", "force on the master, -F", &f_cm_, fw::SignalFormat::kReal,
              fw::SignalLimit::kCommand);
@@ -40,7 +41,7 @@ class WaveMaster final : public fw::Component {
     if (in) v_ = p_.energy_limit ? reservoir_of_.pass(in->wave, in->energy, dt_) : in->wave;
     reservoir_ = reservoir_of_.available();
     MasterPort port;
-    if (m && !tick.safe) port = master_port(p_.impedance, m->v, v_);
+    if (m && !tick.safe) port = master_port(p_.impedance, m->v[0], v_);
     f_cm_ = -port.force;
     u_ = port.wave_out;
     sent_ += 0.5 * u_ * u_ * dt_;

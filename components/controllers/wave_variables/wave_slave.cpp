@@ -21,6 +21,7 @@ class WaveSlave final : public fw::Component {
                                    "the wave u from the master's side")),
         command_(s.output<CommandSample>("command", "f_cs for the slave (direct)")),
         wave_out_(s.output<PortFlow>("wave_out", "the wave v to the master's side")) {
+    s.single_axis_only();  // one axis: its law is written for one
     s.phase(0.5);
     s.signal("f_cs", "N", "force on the slave, the local PD's F", &f_cs_, fw::SignalFormat::kReal,
              fw::SignalLimit::kCommand);
@@ -41,10 +42,10 @@ class WaveSlave final : public fw::Component {
     if (in) u_ = p_.energy_limit ? reservoir_of_.pass(in->wave, in->energy, dt_) : in->wave;
     reservoir_ = reservoir_of_.available();
     SlavePort port;
-    if (s && !started_) x_d_ = s->x;  // the command starts where the slave is
+    if (s && !started_) x_d_ = s->x[0];  // the command starts where the slave is
     started_ = started_ || s != nullptr;
     if (s && !tick.safe) {
-      port = slave_port(p_.impedance, p_.kp, p_.kd, u_, x_d_, s->x, s->v);
+      port = slave_port(p_.impedance, p_.kp, p_.kd, u_, x_d_, s->x[0], s->v[0]);
       x_d_ += port.xdot_d * dt_;
     }
     f_cs_ = port.force;

@@ -73,6 +73,9 @@ struct Deployment {
   std::string source_path;  // the file it came from
   double period_s = 1e-3;
   double duration_s = 0.0;
+  // Degrees of freedom of the haptic pair (`axes:`, 1 to model::kMaxAxes): every device sample
+  // carries this many, and every component is built for them (fw::Setup::axes()).
+  std::size_t axes = 1;
   double metrics_from_s = 1.0;
   // Windows [from, to] of steady contact, for the steady-contact force metric.
   std::vector<std::pair<double, double>> steady_windows;

@@ -1,5 +1,7 @@
 #include "runtime/config/deployment_loader.h"
 
+#include "model/device_dynamics.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +53,13 @@ void parse_timing(const MapReader& top, Deployment& d) {
                                to_text(ticks * 4e-10) +
                                " TB in the paper's columns); a run has at most 1e+09 ticks");
   }
+  const double axes = top.number_or("axes", 1.0);
+  if (!(axes >= 1.0 && axes <= static_cast<double>(model::kMaxAxes) &&
+        axes == static_cast<double>(static_cast<long>(axes)))) {
+    top.fail("axes", "must be a whole number in [1, " + std::to_string(model::kMaxAxes) +
+                         "] (got " + to_text(axes) + ")");
+  }
+  d.axes = static_cast<std::size_t>(axes);
   d.metrics_from_s = top.number_or("metrics_from_s", 1.0);
   if (top.has("steady_windows")) {
     const YAML::Node w = top.node("steady_windows");

@@ -83,7 +83,14 @@ class ParamReader final : public fw::ParamVisitor {
     return checks_;
   }
   fw::Checks& field(const fw::FieldInfo& f, std::vector<double>& v, std::size_t size) override {
-    if (begin(f)) v = size > 0 ? m_->numbers(f.key, size) : any_numbers(f.key);
+    if (begin(f)) {
+      if (size == fw::kPerAxis && m_->node(f.key).IsScalar()) {
+        v = {m_->number(f.key)};
+      } else {
+        v = size > 0 && size != fw::kPerAxis ? m_->numbers(f.key, size) : any_numbers(f.key);
+        if (size == fw::kPerAxis && v.empty()) m_->fail(f.key, "needs a number, or one per axis");
+      }
+    }
     checks_.look_at(nullptr, &v, nullptr);
     return checks_;
   }

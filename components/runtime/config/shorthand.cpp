@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "common/device_params.h"
+#include "common/param_error.h"
+#include "framework/impedance.h"
 #include "controller/adaptive_mpc_params.h"
 #include "environment/environment.h"
 #include "model/raised_cosine.h"
@@ -99,6 +101,44 @@ RelayPart read_relay(const MapReader& r, const ReadContext& ctx, const Deploymen
   return part;
 }
 
+// The controller's model of a device: the device's own values, per axis.
+fw::AxisImpedance device_model(const DeviceParams& p) {
+  fw::AxisImpedance z;
+  z.mass = p.mass;
+  z.damping = p.damping;
+  z.stiffness = p.stiffness;
+  return z;
+}
+
+// [f_cs, f_cm] per axis holding each axis at rest where it starts: the walls' force there, the
+// springs and the intent. A plant whose lists disagree with `axes` gets [0, 0]: its component
+// reports the list when the graph is built, naming the file and key.
+std::vector<double> rest_command(const OperatorParams& op, const DeviceParams& master,
+                                 const DeviceParams& slave, const EnvironmentParams& env,
+                                 const Deployment& d) {
+  const std::size_t n = d.axes;
+  try {
+    slave.validate(n);
+    master.validate(n);
+    env.validate(n);
+    op.validate(n);
+  } catch (const ParamError&) {
+    return {0.0, 0.0};
+  }
+  const model::AxisValues xs0 = slave.initial_positions(), xm0 = master.initial_positions();
+  model::AxesState at{};
+  for (std::size_t i = 0; i < n; ++i) at[i].x = xs0[i];
+  model::AxisValues fe0{};
+  model::contact_forces(env.walls(n), n, at.data(), fe0.data());
+  std::vector<double> u;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double fh0 = model::RaisedCosineProfile(op.intent[i]).at(0.0).value;
+    u.push_back(slave.axis(i).stiffness * xs0[i] + fe0[i]);
+    u.push_back((master.axis(i).stiffness + op.arm(i).stiffness) * xm0[i] - fh0);
+  }
+  return u;
+}
+
 // What the controller is told in this form: the plant of the other sections, the relay's
 // profile as its known one, and a plant equilibrium to start from (both devices at rest).
 void derive_controller(AdaptiveMpcParams& c, const std::set<std::string>& given,
@@ -111,19 +151,12 @@ void derive_controller(AdaptiveMpcParams& c, const std::set<std::string>& given,
     check_profile(relay, key, *rp.split.tau2, d.duration_s + 1.0, d.period_s, true);
     c.known_profile = rp.split;
   }
-  if (!given.count("master_model")) c.master_model = master.device;
-  if (!given.count("slave_model")) c.slave_model = slave.device;
+  if (!given.count("master_model")) c.master_model = device_model(master);
+  if (!given.count("slave_model")) c.slave_model = device_model(slave);
   if (!given.count("max_round_trip_s")) {
     c.max_round_trip_s = std::max(rp.max_round_trip, c.constant_delay_s) + 0.05;
   }
-  if (!given.count("initial_command")) {
-    const double fh0 = model::RaisedCosineProfile(op.intent).at(0.0).value;
-    const double xs0 = slave.initial_position;
-    const double xm0 = master.initial_position;
-    const double fe0 = xs0 > 0.0 ? env.stiffness * xs0 : 0.0;
-    c.initial_command = {slave.device.stiffness * xs0 + fe0,
-                         (master.device.stiffness + op.arm.stiffness) * xm0 - fh0};
-  }
+  if (!given.count("initial_command")) c.initial_command = rest_command(op, master, slave, env, d);
 }
 
 void add_plant_connections(Deployment& d) {
@@ -153,31 +186,44 @@ void add_connections(Deployment& d, const fw::DelaySplit& split) {
   c.push_back(connect("controller.command", "master.controller_alive"));
 }
 
+// The paper's columns; on more axes than one each per-axis quantity has a column per axis
+// (x_m.0, x_m.1, ...), and the delay-free reference tool x_t, v_t (one axis) is left out.
 void set_recording(Deployment& d, const AdaptiveMpcParams& c) {
   auto& cols = d.recording.columns;
-  const auto col = [&cols](const char* name, const std::string& source) {
+  const std::size_t n = d.axes;
+  const auto col = [&cols](const std::string& name, const std::string& source) {
     cols.emplace_back(name, source);
   };
-  col("x_m", "master.x");
-  col("v_m", "master.v");
-  col("x_s", "slave.x");
-  col("v_s", "slave.v");
-  col("x_t", "");
-  col("v_t", "");
-  col("f_h", "master.force");
-  col("f_e", "slave.force");
-  col("fh_star", "master.fh_star");
-  for (const char* s :
-       {"f_cm", "f_cs", "d", "m", "q", "dq_dt", "dd_dt", "delay_margin", "delay_model_error"}) {
+  const auto axis_col = [&](const std::string& name, const std::string& source) {
+    if (n == 1) return col(name, source);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string a = "." + std::to_string(i);
+      col(name + a, source + a);
+    }
+  };
+  axis_col("x_m", "master.x");
+  axis_col("v_m", "master.v");
+  axis_col("x_s", "slave.x");
+  axis_col("v_s", "slave.v");
+  if (n == 1) {
+    col("x_t", "");
+    col("v_t", "");
+  }
+  axis_col("f_h", "master.force");
+  axis_col("f_e", "slave.force");
+  axis_col("fh_star", "master.fh_star");
+  for (const char* s : {"f_cm", "f_cs"}) axis_col(s, std::string("controller.") + s);
+  for (const char* s : {"d", "m", "q", "dq_dt", "dd_dt", "delay_margin", "delay_model_error"}) {
     col(s, std::string("controller.") + s);
   }
   col("tau1", "relay.command_to_slave.delay");
   col("tau2", "relay.slave_to_controller.delay");
   for (const char* s : {"theta1", "theta2", "theta3", "theta4", "theta5", "theta6", "theta7", "y1",
-                        "y2", "active", "sample_stamp"}) {
-    col(s, std::string("controller.") + s);
+                        "y2"}) {
+    axis_col(s, std::string("controller.") + s);
   }
-  d.recording.reference_tool = true;
+  for (const char* s : {"active", "sample_stamp"}) col(s, std::string("controller.") + s);
+  d.recording.reference_tool = n == 1;
   d.recording.tool = c.tool;
   d.recording.alpha_f = c.alpha_f;
   d.recording.alpha_p = c.alpha_p;
@@ -271,9 +317,15 @@ void expand_shorthand(const MapReader& top, const ReadContext& ctx, Deployment& 
   derive_controller(controller->value, given, plant.rm, plant.rp, plant.op->value,
                     plant.master->value, plant.slave->value, plant.env->value, d);
   validate_params(cm, *controller);
+  // [f_cs, f_cm] per axis in turn: the devices start with the forces the controller assumes.
   const std::vector<double>& u = controller->value.initial_command;
-  if (!plant.master_given.count("initial_command")) plant.master->value.initial_command = u[1];
-  if (!plant.slave_given.count("initial_command")) plant.slave->value.initial_command = u[0];
+  std::vector<double> fs, fm;
+  for (std::size_t i = 0; i + 1 < u.size(); i += 2) {
+    fs.push_back(u[i]);
+    fm.push_back(u[i + 1]);
+  }
+  if (!plant.master_given.count("initial_command")) plant.master->value.initial_command = fm;
+  if (!plant.slave_given.count("initial_command")) plant.slave->value.initial_command = fs;
 
   plant.add_to(d);
   d.components.push_back(instance(cm, "controller", "controller/adaptive-mpc", controller));

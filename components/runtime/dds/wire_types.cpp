@@ -1,5 +1,7 @@
 // The sample types of the paper's components on the wire, field by field: a change to either
 // side fails to compile here rather than silently on the wire.
+#include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include "common/samples.h"
@@ -32,6 +34,12 @@ const WireType& wire_type(const std::string& name) {
 
 // Beside the sample types (namespace tether), where the typed wire templates find them.
 namespace tether {
+
+// The IDL's array sizes are literals (fastddsgen): they must be the model's.
+static_assert(std::tuple_size_v<std::decay_t<decltype(tether_msgs::DeviceState{}.x())>> ==
+              kMaxAxes);
+static_assert(std::tuple_size_v<std::decay_t<decltype(tether_msgs::EnvironmentForce{}.walls())>> ==
+              model::kMaxWalls);
 
 void to_wire(const DeviceSample& s, tether_msgs::DeviceState& w) {
   w.stamp(s.stamp);
@@ -75,26 +83,43 @@ void to_wire(const OperatorSample& s, tether_msgs::OperatorForce& w) {
   w.stamp(s.stamp);
   w.fh_star(s.fh_star);
   w.fh_star_rate(s.fh_star_rate);
-  w.arm_mass(s.arm.mass);
-  w.arm_damping(s.arm.damping);
-  w.arm_stiffness(s.arm.stiffness);
+  for (std::size_t i = 0; i < kMaxAxes; ++i) {
+    w.arm_mass()[i] = s.arm[i].mass;
+    w.arm_damping()[i] = s.arm[i].damping;
+    w.arm_stiffness()[i] = s.arm[i].stiffness;
+  }
 }
 
 void from_wire(const tether_msgs::OperatorForce& w, OperatorSample& s) {
   s.stamp = w.stamp();
   s.fh_star = w.fh_star();
   s.fh_star_rate = w.fh_star_rate();
-  s.arm = {w.arm_mass(), w.arm_damping(), w.arm_stiffness()};
+  for (std::size_t i = 0; i < kMaxAxes; ++i) {
+    s.arm[i] = {w.arm_mass()[i], w.arm_damping()[i], w.arm_stiffness()[i]};
+  }
 }
 
 void to_wire(const EnvironmentSample& s, tether_msgs::EnvironmentForce& w) {
   w.stamp(s.stamp);
-  w.stiffness(s.stiffness);
-  w.damping(s.damping);
+  w.wall_count(static_cast<std::uint8_t>(s.walls.count));
+  for (std::size_t i = 0; i < s.walls.count; ++i) {
+    const model::Wall& a = s.walls.wall[i];
+    tether_msgs::Wall& b = w.walls()[i];
+    b.normal(a.normal);
+    b.offset(a.offset);
+    b.stiffness(a.stiffness);
+    b.damping(a.damping);
+  }
 }
 
 void from_wire(const tether_msgs::EnvironmentForce& w, EnvironmentSample& s) {
-  s = {w.stamp(), w.stiffness(), w.damping()};
+  s.stamp = w.stamp();
+  // A count beyond the array is a malformed sample: keep the walls that fit.
+  s.walls.count = std::min<std::size_t>(w.wall_count(), model::kMaxWalls);
+  for (std::size_t i = 0; i < s.walls.count; ++i) {
+    const tether_msgs::Wall& b = w.walls()[i];
+    s.walls.wall[i] = {b.normal(), b.offset(), b.stiffness(), b.damping()};
+  }
 }
 
 }  // namespace tether

@@ -34,7 +34,8 @@ class ParamLister final : public fw::WalkVisitor {
   fw::Checks& field(const fw::FieldInfo& f, std::string& v) override {
     return add(f, v.empty() ? "\"\"" : v);
   }
-  fw::Checks& field(const fw::FieldInfo& f, std::vector<double>& v, std::size_t) override {
+  fw::Checks& field(const fw::FieldInfo& f, std::vector<double>& v, std::size_t size) override {
+    if (size == fw::kPerAxis) return add(f, (v.size() == 1 ? num(v[0]) : list(v)) + " (per axis)");
     return add(f, v.empty() ? "[]" : list(v));
   }
   fw::Checks& field(const fw::FieldInfo& f, std::vector<std::array<double, 2>>& v) override {

@@ -11,10 +11,33 @@ MetricsAccumulator::MetricsAccumulator(const RecordingLayout& layout, const Depl
       fh_(layout.index("f_h")),
       fe_(layout.index("f_e")),
       active_(layout.index("active")),
-      dme_(layout.index("delay_model_error")) {}
+      dme_(layout.index("delay_model_error")) {
+  if (d.axes == 1) return;
+  for (std::size_t i = 0; i < d.axes; ++i) {
+    const std::string n = "." + std::to_string(i);
+    const AxisColumns c{layout.index("x_m" + n), layout.index("x_s" + n),
+                        layout.index("f_h" + n), layout.index("f_e" + n)};
+    if (c.xm == kNone || c.xs == kNone || c.fh == kNone || c.fe == kNone) {
+      axis_columns_.clear();  // a graph that does not record every axis: no per-axis metrics
+      return;
+    }
+    axis_columns_.push_back(c);
+  }
+  m_.axes.resize(d.axes);
+}
+
+void MetricsAccumulator::add_steady(RmsMax& steady, double t, double e) const {
+  for (const auto& w : d_.steady_windows) {
+    if (t >= w.first && t <= w.second) {
+      steady.add(e);
+      return;
+    }
+  }
+}
 
 void MetricsAccumulator::add(const double* r) {
   const double t = r[t_];
+  if (!axis_columns_.empty()) return add_axes(r, t);
   const RecordingSpec& rs = d_.recording;
   const bool contact = fe_ != kNone && r[fe_] > 0.0;
   if (t >= d_.metrics_from_s - 1e-12) {
@@ -23,12 +46,40 @@ void MetricsAccumulator::add(const double* r) {
     if (contact && fh_ != kNone) {
       const double e = r[fh_] - rs.alpha_f * r[fe_];
       m_.fh_minus_fe.add(e);
-      for (const auto& w : d_.steady_windows) {
-        if (t >= w.first && t <= w.second) {
-          m_.fh_minus_fe_steady.add(e);
-          break;
-        }
-      }
+      add_steady(m_.fh_minus_fe_steady, t, e);
+    }
+    if (contact) m_.contact_force.add(r[fe_]);
+    if (dme_ != kNone && active_ != kNone && r[active_] != 0.0) m_.delay_model_error.add(r[dme_]);
+  }
+  if (contact && m_.first_contact_s < 0.0) m_.first_contact_s = t;
+}
+
+// Each axis on its own, and the vectors' norms: ‖x_m - α x_s‖, and in contact (f_e ≠ 0, the
+// walls push) ‖f_h - α f_e‖ and ‖f_e‖.
+void MetricsAccumulator::add_axes(const double* r, double t) {
+  const RecordingSpec& rs = d_.recording;
+  double fe_sq = 0.0;
+  for (const AxisColumns& c : axis_columns_) fe_sq += r[c.fe] * r[c.fe];
+  const bool contact = fe_sq > 0.0;
+  if (t >= d_.metrics_from_s - 1e-12) {
+    double x_sq = 0.0, f_sq = 0.0;
+    for (std::size_t i = 0; i < axis_columns_.size(); ++i) {
+      const AxisColumns& c = axis_columns_[i];
+      AxisMetrics& a = m_.axes[i];
+      const double ex = r[c.xm] - rs.alpha_p * r[c.xs];
+      a.xm_minus_xs.add(ex);
+      x_sq += ex * ex;
+      if (!contact) continue;
+      const double ef = r[c.fh] - rs.alpha_f * r[c.fe];
+      a.fh_minus_fe.add(ef);
+      add_steady(a.fh_minus_fe_steady, t, ef);
+      f_sq += ef * ef;
+    }
+    m_.xm_minus_xs.add(std::sqrt(x_sq));
+    if (contact) {
+      m_.fh_minus_fe.add(std::sqrt(f_sq));
+      add_steady(m_.fh_minus_fe_steady, t, std::sqrt(f_sq));
+      m_.contact_force.add(std::sqrt(fe_sq));
     }
     if (dme_ != kNone && active_ != kNone && r[active_] != 0.0) m_.delay_model_error.add(r[dme_]);
   }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "runtime/config/deployment.h"
 #include "runtime/record/layout.h"
@@ -29,13 +30,23 @@ class RmsMax {
   long n_ = 0;
 };
 
-struct TrackingMetrics {
+// One axis' tracking (on one axis, the run's).
+struct AxisMetrics {
   RmsMax xm_minus_xs;         // x_m - alpha_p x_s
-  RmsMax xm_minus_xt;         // x_m - x_t
   RmsMax fh_minus_fe;         // f_h - alpha_f f_e while in contact
   RmsMax fh_minus_fe_steady;  // the same over the steady-contact windows
+};
+
+struct TrackingMetrics {
+  RmsMax xm_minus_xs;         // x_m - alpha_p x_s (more axes: its Euclidean norm)
+  RmsMax xm_minus_xt;         // x_m - x_t
+  RmsMax fh_minus_fe;         // f_h - alpha_f f_e while in contact (more axes: the norm)
+  RmsMax fh_minus_fe_steady;  // the same over the steady-contact windows
   RmsMax delay_model_error;   // measured m - the model's prediction of it
+  RmsMax contact_force;       // |f_e| while in contact: the force along the walls' normals
   double first_contact_s = -1.0;
+  // More axes than one: each axis' own (x_m.i, x_s.i, f_h.i, f_e.i); empty on one.
+  std::vector<AxisMetrics> axes;
 };
 
 class MetricsAccumulator {
@@ -46,8 +57,15 @@ class MetricsAccumulator {
 
  private:
   static constexpr std::size_t kNone = RecordingLayout::kNone;
+  struct AxisColumns {
+    std::size_t xm, xs, fh, fe;
+  };
+  void add_axes(const double* r, double t);
+  void add_steady(RmsMax& steady, double t, double e) const;
+
   const Deployment& d_;
   std::size_t t_, xm_, xs_, xt_, fh_, fe_, active_, dme_;
+  std::vector<AxisColumns> axis_columns_;  // more axes than one
   TrackingMetrics m_;
 };
 

@@ -68,6 +68,29 @@ nlohmann::ordered_json max_or_null(const RmsMax& x) {
   return x.count() ? num(x.max()) : nlohmann::ordered_json(nullptr);
 }
 
+// More axes than one: each metric per axis (`..._axes`, a list) and as the norm of the vector
+// (`..._norm`); the single-axis keys above then hold the norms too.
+void add_axis_metrics(nlohmann::ordered_json& mt, const TrackingMetrics& m) {
+  using J = nlohmann::ordered_json;
+  const auto list = [&m](auto metric) {
+    J l = J::array();
+    for (const AxisMetrics& a : m.axes) l.push_back(metric(a));
+    return l;
+  };
+  mt["axes"] = m.axes.size();
+  mt["rms_xm_minus_xs_m_axes"] = list([](const AxisMetrics& a) { return rms_or_null(a.xm_minus_xs); });
+  mt["max_xm_minus_xs_m_axes"] = list([](const AxisMetrics& a) { return max_or_null(a.xm_minus_xs); });
+  mt["rms_fh_minus_fe_contact_n_axes"] =
+      list([](const AxisMetrics& a) { return rms_or_null(a.fh_minus_fe); });
+  mt["rms_fh_minus_fe_steady_n_axes"] =
+      list([](const AxisMetrics& a) { return rms_or_null(a.fh_minus_fe_steady); });
+  mt["rms_xm_minus_xs_m_norm"] = rms_or_null(m.xm_minus_xs);
+  mt["max_xm_minus_xs_m_norm"] = max_or_null(m.xm_minus_xs);
+  mt["rms_fh_minus_fe_contact_n_norm"] = rms_or_null(m.fh_minus_fe);
+  mt["rms_fh_minus_fe_steady_n_norm"] = rms_or_null(m.fh_minus_fe_steady);
+  mt["rms_contact_force_n_norm"] = rms_or_null(m.contact_force);
+}
+
 }  // namespace
 
 nlohmann::ordered_json summary(const Deployment& d, const SimResult& r, double wall_time_s,
@@ -100,6 +123,8 @@ nlohmann::ordered_json summary(const Deployment& d, const SimResult& r, double w
   mt["first_contact_s"] = m.first_contact_s >= 0 ? num(m.first_contact_s) : J(nullptr);
   mt["rms_delay_model_error_s"] = rms_or_null(m.delay_model_error);
   mt["max_delay_model_error_s"] = max_or_null(m.delay_model_error);
+  mt["max_contact_force_n"] = max_or_null(m.contact_force);
+  if (!m.axes.empty()) add_axis_metrics(mt, m);
   J& c = s["counters"];
   c["ticks"] = r.ticks;
   c["measurement_held"] = r.controller_held;

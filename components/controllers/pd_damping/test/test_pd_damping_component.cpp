@@ -39,11 +39,11 @@ TEST(PdDampingComponent, AMasterSideInstanceFillsOnlyFcm) {
   h.give("local", device(0.01, 0.1, 0.5), 0.2);
   h.give("remote", device(-0.02, 0.3, 2.0), 0.2);  // its velocity and force play no part
   const CommandSample c = h.step(200);
-  EXPECT_DOUBLE_EQ(c.f_cm, -200.0 * 0.03 - kB * 0.1);
-  EXPECT_EQ(c.f_cs, 0.0);
+  EXPECT_DOUBLE_EQ(c.f_cm[0], -200.0 * 0.03 - kB * 0.1);
+  EXPECT_EQ(c.f_cs[0], 0.0);
   EXPECT_EQ(c.seq, 200u);
   EXPECT_DOUBLE_EQ(c.sent_at, 0.2);
-  EXPECT_DOUBLE_EQ(h.signal("force"), c.f_cm);
+  EXPECT_DOUBLE_EQ(h.signal("force"), c.f_cm[0]);
   EXPECT_DOUBLE_EQ(h.signal("error"), 0.03);
 }
 
@@ -53,8 +53,8 @@ TEST(PdDampingComponent, ASlaveSideInstanceFillsOnlyFcs) {
   h.give("local", device(-0.02, -0.1, 1.0), 0.0);  // the slave, behind the master
   h.give("remote", device(0.01, 0.0, 0.0), 0.0);
   const CommandSample c = h.step(7);
-  EXPECT_DOUBLE_EQ(c.f_cs, 200.0 * 0.03 + kB * 0.1);
-  EXPECT_EQ(c.f_cm, 0.0);
+  EXPECT_DOUBLE_EQ(c.f_cs[0], 200.0 * 0.03 + kB * 0.1);
+  EXPECT_EQ(c.f_cm[0], 0.0);
   EXPECT_EQ(c.seq, 7u);
 }
 
@@ -65,7 +65,7 @@ TEST(PdDampingComponent, SaturatesAtItsParameter) {
   h.begin_tick(0.0);
   h.give("local", device(-0.02, -0.1, 1.0), 0.0);
   h.give("remote", device(0.01, 0.0, 0.0), 0.0);
-  EXPECT_DOUBLE_EQ(h.step(0).f_cs, 2.0);  // 8.1 N unsaturated
+  EXPECT_DOUBLE_EQ(h.step(0).f_cs[0], 2.0);  // 8.1 N unsaturated
 }
 
 TEST(PdDampingComponent, SafeModeCommandsNothingButStillNumbers) {
@@ -73,11 +73,11 @@ TEST(PdDampingComponent, SafeModeCommandsNothingButStillNumbers) {
   h.begin_tick(0.0);
   h.give("local", device(0.01, 0.1, 0.5), 0.0);
   h.give("remote", device(-0.02, 0.0, 0.0), 0.0);
-  ASSERT_NE(h.step(3).f_cm, 0.0);
+  ASSERT_NE(h.step(3).f_cm[0], 0.0);
   h.begin_tick(0.004);
   const CommandSample c = h.step(4, /*safe=*/true);
-  EXPECT_EQ(c.f_cm, 0.0);
-  EXPECT_EQ(c.f_cs, 0.0);
+  EXPECT_EQ(c.f_cm[0], 0.0);
+  EXPECT_EQ(c.f_cs[0], 0.0);
   EXPECT_EQ(h.signal("force"), 0.0);
   EXPECT_EQ(c.seq, 4u);
 }
@@ -88,7 +88,7 @@ TEST(PdDampingComponent, CommandsNothingBeforeTheOtherSideIsHeard) {
   h.begin_tick(0.0);
   h.give("local", device(0.01, 0.1, 0.5), 0.0);
   const CommandSample c = h.step(0);
-  EXPECT_EQ(c.f_cm, 0.0);
+  EXPECT_EQ(c.f_cm[0], 0.0);
   EXPECT_EQ(c.seq, 0u);
 }
 
@@ -98,7 +98,7 @@ TEST(PdDampingComponent, SpringsToTheNewestRemotePositionNotTheLastToArrive) {
   h.give("local", device(0.0, 0.0, 0.0, 0.010), 0.0);
   h.give("remote", device(0.01, 0.0, 0.0, 0.010), 0.0);
   h.give("remote", device(0.05, 0.0, 0.0, 0.009), 0.0);  // older, arrives later
-  EXPECT_DOUBLE_EQ(h.step(10).f_cm, 2.0);                // 200 * 0.01
+  EXPECT_DOUBLE_EQ(h.step(10).f_cm[0], 2.0);                // 200 * 0.01
 }
 
 }  // namespace

@@ -31,8 +31,8 @@ TEST(PositionForceComponent, APairOfSamplesGivesTheHandComputedCommand) {
   h.give("master", device(0.01, 0.1, 0.7), 0.123);
   h.give("slave", device(-0.02, 0.05, 3.0), 0.123);
   const CommandSample c = h.step(123);
-  EXPECT_DOUBLE_EQ(c.f_cs, 7.0);  // 200 * 0.03 + 20 * 0.05
-  EXPECT_DOUBLE_EQ(c.f_cm, -3.0);
+  EXPECT_DOUBLE_EQ(c.f_cs[0], 7.0);  // 200 * 0.03 + 20 * 0.05
+  EXPECT_DOUBLE_EQ(c.f_cm[0], -3.0);
   EXPECT_EQ(c.seq, 123u);  // numbered by the tick
   EXPECT_DOUBLE_EQ(c.sent_at, 0.123);
   EXPECT_DOUBLE_EQ(h.signal("f_cs"), 7.0);
@@ -48,8 +48,8 @@ TEST(PositionPositionComponent, APairOfSamplesGivesTheHandComputedCommand) {
   h.give("master", device(0.01, 0.1, 0.7), 0.0);
   h.give("slave", device(-0.02, 0.05, 3.0), 0.0);
   const CommandSample c = h.step(0);
-  EXPECT_DOUBLE_EQ(c.f_cs, 3.5);  // 100 * 0.03 + 10 * 0.05
-  EXPECT_DOUBLE_EQ(c.f_cm, -3.5);
+  EXPECT_DOUBLE_EQ(c.f_cs[0], 3.5);  // 100 * 0.03 + 10 * 0.05
+  EXPECT_DOUBLE_EQ(c.f_cm[0], -3.5);
 }
 
 TEST(PositionForceComponent, SaturatesAtItsParameter) {
@@ -60,8 +60,8 @@ TEST(PositionForceComponent, SaturatesAtItsParameter) {
   h.give("master", device(0.01, 0.1, 0.7), 0.0);
   h.give("slave", device(-0.02, 0.05, 30.0), 0.0);
   const CommandSample c = h.step(0);
-  EXPECT_DOUBLE_EQ(c.f_cs, 5.0);   // 7 N unsaturated
-  EXPECT_DOUBLE_EQ(c.f_cm, -5.0);  // -30 N unsaturated
+  EXPECT_DOUBLE_EQ(c.f_cs[0], 5.0);   // 7 N unsaturated
+  EXPECT_DOUBLE_EQ(c.f_cm[0], -5.0);  // -30 N unsaturated
 }
 
 TEST(PositionForceComponent, SafeModeCommandsNothingButStillNumbers) {
@@ -69,11 +69,11 @@ TEST(PositionForceComponent, SafeModeCommandsNothingButStillNumbers) {
   h.begin_tick(0.0);
   h.give("master", device(0.01, 0.1, 0.7), 0.0);
   h.give("slave", device(-0.02, 0.05, 3.0), 0.0);
-  ASSERT_NE(h.step(40).f_cs, 0.0);
+  ASSERT_NE(h.step(40).f_cs[0], 0.0);
   h.begin_tick(0.041);
   const CommandSample c = h.step(41, /*safe=*/true);
-  EXPECT_EQ(c.f_cs, 0.0);
-  EXPECT_EQ(c.f_cm, 0.0);
+  EXPECT_EQ(c.f_cs[0], 0.0);
+  EXPECT_EQ(c.f_cm[0], 0.0);
   EXPECT_EQ(h.signal("f_cs"), 0.0);
   EXPECT_EQ(c.seq, 41u);
 }
@@ -83,8 +83,8 @@ TEST(PositionForceComponent, CommandsNothingUntilBothSidesHaveSpoken) {
   h.begin_tick(0.0);
   h.give("master", device(0.01, 0.1, 0.7), 0.0);
   const CommandSample c = h.step(0);
-  EXPECT_EQ(c.f_cs, 0.0);
-  EXPECT_EQ(c.f_cm, 0.0);
+  EXPECT_EQ(c.f_cs[0], 0.0);
+  EXPECT_EQ(c.f_cm[0], 0.0);
   EXPECT_EQ(c.seq, 0u);
 }
 
@@ -95,7 +95,7 @@ TEST(PositionForceComponent, UsesTheNewestSampleNotTheLastToArrive) {
   h.give("slave", device(0.0, 0.0, 0.0, 0.010), 0.0);
   h.give("master", device(0.01, 0.0, 0.0, 0.010), 0.0);
   h.give("master", device(0.05, 0.0, 0.0, 0.009), 0.0);  // older stamp, arrives later
-  EXPECT_DOUBLE_EQ(h.step(10).f_cs, 2.0);                // 200 * 0.01
+  EXPECT_DOUBLE_EQ(h.step(10).f_cs[0], 2.0);                // 200 * 0.01
 }
 
 }  // namespace
