@@ -54,8 +54,8 @@ void MetricsAccumulator::add(const double* r) {
   if (contact && m_.first_contact_s < 0.0) m_.first_contact_s = t;
 }
 
-// Each axis on its own, and the vectors' norms: ‖x_m - α x_s‖, and in contact (f_e ≠ 0, the
-// walls push) ‖f_h - α f_e‖ and ‖f_e‖.
+// Each axis on its own (its force error while a wall pushes along it), and the vectors' norms:
+// ‖x_m - α x_s‖, and in contact (f_e ≠ 0: some wall pushes) ‖f_h - α f_e‖ and ‖f_e‖.
 void MetricsAccumulator::add_axes(const double* r, double t) {
   const RecordingSpec& rs = d_.recording;
   double fe_sq = 0.0;
@@ -71,9 +71,11 @@ void MetricsAccumulator::add_axes(const double* r, double t) {
       x_sq += ex * ex;
       if (!contact) continue;
       const double ef = r[c.fh] - rs.alpha_f * r[c.fe];
+      f_sq += ef * ef;
+      // An axis is in contact while a wall pushes along it: a box's other faces do not.
+      if (r[c.fe] == 0.0) continue;
       a.fh_minus_fe.add(ef);
       add_steady(a.fh_minus_fe_steady, t, ef);
-      f_sq += ef * ef;
     }
     m_.xm_minus_xs.add(std::sqrt(x_sq));
     if (contact) {
