@@ -74,6 +74,10 @@ void AdaptiveMpcParams::visit(fw::Visit& v) {
           "turn (default: a plant equilibrium)")
       .rule(initial_command.size() >= 2 && initial_command.size() % 2 == 0,
             "[f_cs, f_cm], or a pair per axis");
+  v.field("contact_normal", contact_normal, 0, "",
+          "more axes than one: run the cores in a frame whose first axis is this normal (a "
+          "known wall's), so the wall meets one core (needs the same device model on every "
+          "axis)");
   v.field("max_round_trip_s", max_round_trip_s, "s",
           "the longest round trip commands are kept in flight for (default: the relay's + 50 ms)")
       .positive();
@@ -145,6 +149,7 @@ ControllerParams AdaptiveMpcParams::controller(double period_s, std::size_t axes
     const std::size_t p = pairs == 1 ? 0 : 2 * i;
     c.u_init_axis[i] << initial_command[p], initial_command[p + 1];
   }
+  c.contact_normal = contact_normal;
   c.known.master = c.master_axis[0];
   c.known.slave = c.slave_axis[0];
   c.known.tool = tool;
@@ -175,7 +180,7 @@ void AdaptiveMpcParams::validate() const {
   }
   // The axis count is the deployment's, checked when the component is built; here the lists
   // only need to agree with one another.
-  std::size_t axes = initial_command.size() / 2;
+  std::size_t axes = std::max(initial_command.size() / 2, contact_normal.size());
   for (const auto* l : {&master_model.mass, &master_model.damping, &master_model.stiffness,
                         &slave_model.mass, &slave_model.damping, &slave_model.stiffness}) {
     axes = std::max(axes, l->size());

@@ -32,6 +32,7 @@ struct AdaptiveMpcParams {
   fw::AxisImpedance master_model{model::Impedance{1.0, 1.0, 0.0}};
   fw::AxisImpedance slave_model{model::Impedance{1.0, 1.0, 0.0}};
   std::vector<double> initial_command{0.0, 0.0};
+  std::vector<double> contact_normal;  // empty: the cores run on the device axes
   double max_round_trip_s = 0.5;
   // Record what each step took in (both device samples, the refusal, freezing) and its
   // command and θ̂ exactly, so a test can replay a real-time run through Controller::step.

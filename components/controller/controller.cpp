@@ -9,6 +9,7 @@ namespace tether {
 ControllerParams ControllerParams::for_axis(std::size_t axis) const {
   ControllerParams p = *this;
   p.axes = 1;
+  p.contact_normal.clear();
   if (axis > 0) {
     p.known.master = master_axis[axis];
     p.known.slave = slave_axis[axis];
@@ -33,6 +34,24 @@ model::ControllerCoreConfig ControllerParams::core_config(std::size_t axis) cons
 void ControllerParams::validate() const {
   require(axes >= 1 && axes <= kMaxAxes, "axes", axes,
           "must be in [1, " + std::to_string(kMaxAxes) + "]");
+  if (!contact_normal.empty()) {
+    require(axes > 1, "contact_normal", contact_normal.size(), "needs more than one axis");
+    require(contact_normal.size() == axes, "contact_normal", contact_normal.size(),
+            "needs one entry per axis (axes: " + std::to_string(axes) + ")");
+    double sq = 0.0;
+    for (double c : contact_normal) sq += c * c;
+    require(sq > 0.0 && std::isfinite(sq), "contact_normal", sq, "must be a non-zero vector");
+    // A rotated frame decouples the wall only if the devices look the same along every axis.
+    for (std::size_t i = 1; i < axes; ++i) {
+      const auto same = [](const model::Impedance& a, const model::Impedance& b) {
+        return a.mass == b.mass && a.damping == b.damping && a.stiffness == b.stiffness;
+      };
+      require(same(master_axis[i], master_axis[0]) && same(slave_axis[i], slave_axis[0]),
+              "contact_normal", "given",
+              "needs the same device model on every axis (axis " + std::to_string(i) +
+                  " differs): in a rotated frame different axes would couple");
+    }
+  }
   if (axes > 1) {
     for (std::size_t i = 0; i < axes; ++i) for_axis(i).validate();
     return;
@@ -106,7 +125,70 @@ void ControllerParams::validate() const {
 
 Controller::Controller(const ControllerParams& params)
     : params_((params.validate(), params)), round_trip_(params.period_s, params.stamps) {
-  for (std::size_t i = 0; i < params.axes; ++i) axes_.push_back(std::make_unique<Axis>(params, i));
+  framed_ = !params.contact_normal.empty();
+  if (framed_) {
+    frame_ = frame_of(params.contact_normal, params.axes);
+    // The initial command the devices hold, seen in the frame.
+    std::array<model::Vec2, kMaxAxes> u{};
+    for (std::size_t i = 0; i < params.axes; ++i) {
+      for (std::size_t j = 0; j < params.axes; ++j) {
+        u[i] += frame_[i][j] * params.u_init_of(j);
+      }
+    }
+    params_.u_init = u[0];
+    for (std::size_t i = 1; i < params.axes; ++i) params_.u_init_axis[i] = u[i];
+  }
+  for (std::size_t i = 0; i < params.axes; ++i) axes_.push_back(std::make_unique<Axis>(params_, i));
+}
+
+// Gram-Schmidt from the normal through the device axes: the first row is the normal, the
+// others complete an orthonormal basis (a device axis too parallel to those before is skipped).
+Controller::Frame Controller::frame_of(const std::vector<double>& normal, std::size_t axes) {
+  Frame f{};
+  std::size_t rows = 0;
+  const auto add = [&](AxisValues v) {
+    for (std::size_t r = 0; r < rows; ++r) {
+      double dot = 0.0;
+      for (std::size_t j = 0; j < axes; ++j) dot += v[j] * f[r][j];
+      for (std::size_t j = 0; j < axes; ++j) v[j] -= dot * f[r][j];
+    }
+    double sq = 0.0;
+    for (std::size_t j = 0; j < axes; ++j) sq += v[j] * v[j];
+    if (sq < 1e-12) return;
+    for (std::size_t j = 0; j < axes; ++j) f[rows][j] = v[j] / std::sqrt(sq);
+    ++rows;
+  };
+  AxisValues n{};
+  for (std::size_t j = 0; j < axes; ++j) n[j] = normal[j];
+  add(n);
+  for (std::size_t e = 0; e < axes && rows < axes; ++e) {
+    AxisValues u{};
+    u[e] = 1.0;
+    add(u);
+  }
+  return f;
+}
+
+void Controller::to_frame(const DeviceSample& in, DeviceSample& out) const {
+  out = in;
+  const std::size_t n = axes_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    out.x[i] = out.v[i] = out.force[i] = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      out.x[i] += frame_[i][j] * in.x[j];
+      out.v[i] += frame_[i][j] * in.v[j];
+      out.force[i] += frame_[i][j] * in.force[j];
+    }
+  }
+}
+
+void Controller::from_frame(AxisValues& f) const {
+  const std::size_t n = axes_.size();
+  AxisValues w{};
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < n; ++i) w[j] += frame_[i][j] * f[i];
+  }
+  f = w;
 }
 
 double Controller::predicted_m(double t_k) const {
@@ -131,10 +213,14 @@ double Controller::predicted_m(double t_k) const {
 void Controller::hold(ControllerOutput& out) {
   for (std::size_t i = 0; i < axes_.size(); ++i) {
     const model::AdaptivePredictiveController& core = axes_[i]->core;
-    const model::Vec2 u = core.started() ? core.last().u : params_.for_axis(i).u_init;
+    const model::Vec2 u = core.started() ? core.last().u : params_.u_init_of(i);
     if (core.started()) restart_pending_ = true;
     out.command.f_cs[i] = u(0);
     out.command.f_cm[i] = u(1);
+  }
+  if (framed_) {
+    from_frame(out.command.f_cs);
+    from_frame(out.command.f_cm);
   }
   out.telemetry = telemetry_;  // the last step's, marked as not running
   out.telemetry.active = false;
@@ -202,8 +288,14 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
     hold(out);
     return out;
   }
-  const DeviceSample& ms = *in.master;
-  const DeviceSample& ss = *in.slave;
+  // In the contact frame when there is one (copies: the inputs are the ports' samples).
+  DeviceSample ms_frame, ss_frame;
+  if (framed_) {
+    to_frame(*in.master, ms_frame);
+    to_frame(*in.slave, ss_frame);
+  }
+  const DeviceSample& ms = framed_ ? ms_frame : *in.master;
+  const DeviceSample& ss = framed_ ? ss_frame : *in.slave;
   const bool fresh = ss.stamp > last_slave_stamp_;
   last_slave_stamp_ = std::max(last_slave_stamp_, ss.stamp);
 
@@ -247,6 +339,10 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
     out.command.f_cm[i] = s.u(1);
     telemetry(s, i, X);
     if (i == 0) s0 = &s;
+  }
+  if (framed_) {
+    from_frame(out.command.f_cs);
+    from_frame(out.command.f_cm);
   }
   // What the link shares: the same on every axis (one m_k, one known delay).
   ControllerTelemetry& tm = telemetry_;

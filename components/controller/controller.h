@@ -40,9 +40,13 @@ struct ControllerParams {
   std::size_t axes = 1;
   std::array<model::Impedance, kMaxAxes> master_axis{}, slave_axis{};
   std::array<model::Vec2, kMaxAxes> u_init_axis{};
+  // Empty: each core runs on a device axis. Else a unit normal (one entry per axis): the cores
+  // run in an orthonormal frame whose first axis is it, so a wall along it meets one core.
+  std::vector<double> contact_normal;
   void validate() const;                                     // throws ParamError
   model::ControllerCoreConfig core_config(std::size_t axis = 0) const;  // for the math layer
   ControllerParams for_axis(std::size_t axis) const;  // a single-axis copy with axis i's plant
+  const model::Vec2& u_init_of(std::size_t axis) const { return axis ? u_init_axis[axis] : u_init; }
 };
 
 struct ControllerInputs {
@@ -128,6 +132,11 @@ class Controller {
     model::VirtualTool tool;
     model::Theta resumed_theta = model::Theta::Zero();
   };
+  // The frame the cores run in (contact_normal): rows are its axes in device coordinates.
+  using Frame = std::array<std::array<double, kMaxAxes>, kMaxAxes>;
+  static Frame frame_of(const std::vector<double>& normal, std::size_t axes);
+  void to_frame(const DeviceSample& in, DeviceSample& out) const;
+  void from_frame(AxisValues& f) const;
   double predicted_m(double t_k) const;
   void hold(ControllerOutput& out);
   void start_axes(long k, const DeviceSample& ms, const DeviceSample& ss);
@@ -135,6 +144,10 @@ class Controller {
   void telemetry(const model::ControllerStep& s, std::size_t axis, const model::Vec6& X);
 
   ControllerParams params_;
+  // alignas: GCC 12 at -O3 loads this array's rows in pairs with aligned SSE loads (movapd);
+  // at an offset of 8 mod 16 in the object that faulted.
+  alignas(16) Frame frame_{};
+  bool framed_ = false;
   std::vector<std::unique_ptr<Axis>> axes_;
   model::RoundTripEstimator round_trip_;
   double last_slave_stamp_ = -1e300;

@@ -8,13 +8,17 @@
 namespace tether {
 
 void EnvironmentParams::validate(std::size_t axes) const {
-  if (axes == 0) axes = std::max<std::size_t>({1, wall_normal.size(), box_min.size()});
+  if (axes == 0) {  // read time: the lists need only agree with one another
+    require(box_min.size() == box_max.size(), "box.max", box_max.size(),
+            "needs as many entries as box.min (" + std::to_string(box_min.size()) + ")");
+    axes = std::max<std::size_t>({1, wall_normal.size(), box_min.size()});
+  }
   require_non_negative(stiffness, "stiffness");
   require_non_negative(damping, "damping");
   require(mass == 0.0, "mass", mass,
           "must be 0: the wall is unilateral, a moving environment mass is not modelled");
   const bool wall = !wall_normal.empty(), box = !box_min.empty() || !box_max.empty();
-  require(!(wall && box), "box", "given", "an environment is a wall or a box, not both");
+  if (wall && box) throw ParamError("box", "an environment is a wall or a box, not both");
   if (wall) {
     require(wall_normal.size() == axes, "wall.normal", wall_normal.size(),
             "needs one entry per axis (axes: " + std::to_string(axes) + ")");

@@ -51,10 +51,17 @@ void OperatorParams::validate(std::size_t axes) const {
     require_non_negative(z.stiffness, "arm.stiffness");
   }
   require_non_negative(repeat_s, "repeat_s");
-  for (std::size_t i = 0; i < axes; ++i) validate_knots(intent[i], intent_key(i), repeat_s);
+  for (std::size_t i = 0; i < axes; ++i) {
+    require(!intent[i].empty(), intent_key(i), "none",
+            "is required: axis " + std::to_string(i) + " needs its knots (axes: " +
+                std::to_string(axes) + ")");
+    validate_knots(intent[i], intent_key(i), repeat_s);
+  }
   for (std::size_t i = axes; i < kMaxAxes; ++i) {
-    require(intent[i].empty(), intent_key(i), "given",
-            "names an axis the deployment does not have (axes: " + std::to_string(axes) + ")");
+    if (!intent[i].empty()) {
+      throw ParamError(intent_key(i), "names an axis the deployment does not have (axes: " +
+                                          std::to_string(axes) + ")");
+    }
   }
 }
 

@@ -221,8 +221,12 @@ std::set<std::string> read_params(const MapReader& section, fw::ParamsBase& para
 }
 
 void validate_params(const MapReader& section, const fw::ParamsBase& params) {
+  validate_with(section, [&params] { params.validate(); });
+}
+
+void validate_with(const MapReader& section, const std::function<void()>& check) {
   try {
-    params.validate();
+    check();
   } catch (const ParamError& e) {
     section.source().fail(node_at(section.yaml(), e.key()), section.key_path(e.key()), e.what());
   }

@@ -4,6 +4,8 @@
 // offending key's line.
 #pragma once
 
+#include <functional>
+
 #include <filesystem>
 #include <map>
 #include <set>
@@ -29,5 +31,7 @@ std::set<std::string> read_params(const MapReader& section, fw::ParamsBase& para
 
 // Runs validate() and reports a ParamError at its key's node within `section`.
 void validate_params(const MapReader& section, const fw::ParamsBase& params);
+// Runs a check that throws ParamError, failing at the section's key it names.
+void validate_with(const MapReader& section, const std::function<void()>& check);
 
 }  // namespace tether::runtime

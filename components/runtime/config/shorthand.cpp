@@ -258,7 +258,15 @@ struct Plant {
         em(top.map("environment")),
         env(read_section<EnvironmentParams>(em, ctx)),
         rm(top.map("relay")),
-        rp(read_relay(rm, ctx, d, relay, graph_controller)) {}
+        rp(read_relay(rm, ctx, d, relay, graph_controller)) {
+    // Against the deployment's axes, in the sections that give them, before the controller
+    // takes its model from them.
+    const std::size_t n = d.axes;
+    validate_with(om, [&] { op->value.validate(n); });
+    validate_with(mm, [&] { master->value.validate(n); });
+    validate_with(sm, [&] { slave->value.validate(n); });
+    validate_with(em, [&] { env->value.validate(n); });
+  }
 
   // The five instances, with the topics the six-section form has always used.
   void add_to(Deployment& d) const {
