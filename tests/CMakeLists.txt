@@ -34,6 +34,7 @@ add_executable(tether-unit-tests
   unit/test_channel_queue.cpp
   unit/test_csv_writer.cpp
   unit/test_discovery_attempts.cpp
+  unit/test_multi_axis.cpp
 )
 target_link_libraries(tether-unit-tests PRIVATE tether_components tether_model tether_runtime tether_launch
                       tether_monitor tether_soak tether_compare GTest::gtest_main)
@@ -56,6 +57,7 @@ target_sources(tether-scenario-tests PRIVATE
   scenario/test_lockstep_restart.cpp
   scenario/test_robust_scenarios.cpp
   scenario/test_fault_scenarios.cpp
+  scenario/test_multi_axis_scenarios.cpp
 )
 
 # Allocation counting replaces the global operator new: it gets a binary of its own.

@@ -23,7 +23,7 @@ inline runtime::Deployment paper_deployment(const std::vector<std::string>& over
 
 // The controller of a six-section deployment as the Controller class takes it.
 inline ControllerParams controller_params(const runtime::Deployment& d) {
-  return runtime::params_of<AdaptiveMpcParams>(d, "controller").controller(d.period_s);
+  return runtime::params_of<AdaptiveMpcParams>(d, "controller").controller(d.period_s, d.axes);
 }
 
 inline const OperatorParams& operator_params(const runtime::Deployment& d) {
