@@ -129,7 +129,7 @@ Controller::Controller(const ControllerParams& params)
   if (framed_) {
     frame_ = frame_of(params.contact_normal, params.axes);
     // The initial command the devices hold, seen in the frame.
-    std::array<model::Vec2, kMaxAxes> u{};
+    std::array<model::Vec2, kMaxAxes> u = zeros<model::Vec2, kMaxAxes>();
     for (std::size_t i = 0; i < params.axes; ++i) {
       for (std::size_t j = 0; j < params.axes; ++j) {
         u[i] += frame_[i][j] * params.u_init_of(j);

@@ -18,6 +18,15 @@
 
 namespace tether {
 
+// An array of Eigen vectors set to zero: Eigen's own default constructor leaves them as
+// they were, which {} does not change.
+template <class M, std::size_t N>
+std::array<M, N> zeros() {
+  std::array<M, N> a;
+  for (M& m : a) m.setZero();
+  return a;
+}
+
 enum class DelayModelKind {
   kKnown,     // m_k from stamps, the future from the deployment's known profile (the paper)
   kMeasured,  // m_k from stamps, the current round trip held for the future
@@ -39,7 +48,7 @@ struct ControllerParams {
   // are axis 0's).
   std::size_t axes = 1;
   std::array<model::Impedance, kMaxAxes> master_axis{}, slave_axis{};
-  std::array<model::Vec2, kMaxAxes> u_init_axis{};
+  std::array<model::Vec2, kMaxAxes> u_init_axis = zeros<model::Vec2, kMaxAxes>();
   // Empty: each core runs on a device axis. Else a unit normal (one entry per axis): the cores
   // run in an orthonormal frame whose first axis is it, so a wall along it meets one core.
   std::vector<double> contact_normal;
@@ -76,9 +85,10 @@ struct ControllerTelemetry {
   double lambda = 0.0;       // output gain λ used this step (scheduled in the robust profile)
   bool identifying = false;  // θ̂ adapted this step (false from a refused command until its echo)
   // Axes 1 and up (the fields above are axis 0's).
-  std::array<model::Vec6, kMaxAxes - 1> X_more{}, xhat_more{};
-  std::array<model::Theta, kMaxAxes - 1> theta_more{};
-  std::array<model::Vec2, kMaxAxes - 1> y_more{};
+  std::array<model::Vec6, kMaxAxes - 1> X_more = zeros<model::Vec6, kMaxAxes - 1>();
+  std::array<model::Vec6, kMaxAxes - 1> xhat_more = zeros<model::Vec6, kMaxAxes - 1>();
+  std::array<model::Theta, kMaxAxes - 1> theta_more = zeros<model::Theta, kMaxAxes - 1>();
+  std::array<model::Vec2, kMaxAxes - 1> y_more = zeros<model::Vec2, kMaxAxes - 1>();
   const model::Vec6& X_of(std::size_t i) const { return i ? X_more[i - 1] : X; }
   const model::Vec6& xhat_of(std::size_t i) const { return i ? xhat_more[i - 1] : xhat; }
   const model::Theta& theta_of(std::size_t i) const { return i ? theta_more[i - 1] : theta; }

@@ -55,10 +55,16 @@ class SimCli : public ::testing::Test {
 
   // paper.yaml with one line replaced; returns the file's path.
   std::string variant(const std::string& from, const std::string& to) {
-    const auto at = paper_.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
+    return variants({{from, to}});
+  }
+  // paper.yaml with each (from, to) replaced in turn.
+  std::string variants(const std::vector<std::pair<std::string, std::string>>& edits) {
     std::string text = paper_;
-    text.replace(at, from.size(), to);
+    for (const auto& [from, to] : edits) {
+      const auto at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
     const std::string path = (dir_ / "bad.yaml").string();
     std::ofstream(path) << text;
     return path;
@@ -193,6 +199,27 @@ TEST_F(SimCli, KnownProfileWithDelayRisingFasterThanTimeIsRejected) {
               "  round_trip: {expression: '0.5 + 0.4*sin(5*t)'}");
   expect_rejected(f, f + ":" + std::to_string(line_of(f, "round_trip:")) +
                          ": relay.round_trip: known profile has dd/dt = ");
+}
+
+TEST_F(SimCli, AnAxisCountOutOfRangeIsRejected) {
+  const std::string f = variant("duration_s: 40\n", "duration_s: 40\naxes: 7\n");
+  expect_rejected(f, f + ":" + std::to_string(line_of(f, "axes:")) +
+                         ": axes: must be a whole number in [1, 6] (got 7)");
+}
+
+TEST_F(SimCli, APerAxisListOfTheWrongLengthNamesItsKeyAndTheAxes) {
+  // Two axes (the second with its knots) and three masses for the master.
+  const std::string f = variants({{"duration_s: 40\n", "duration_s: 40\naxes: 2\n"},
+                                  {"  intent: ", "  intent_1: [[0, -0.3]]\n  intent: "},
+                                  {"master: {mass: 1,", "master: {mass: [1, 2, 3],"}});
+  expect_rejected(f, f + ":" + std::to_string(line_of(f, "master:")) +
+                         ": master.mass: has 3 values: give one (every axis) or one per axis "
+                         "(axes: 2)");
+}
+
+TEST_F(SimCli, AnAxisWithoutItsKnotsIsRejected) {
+  const std::string f = variant("duration_s: 40\n", "duration_s: 40\naxes: 3\n");
+  expect_rejected(f, ": operator.intent_1: is required: axis 1 needs its knots (axes: 3)");
 }
 
 TEST_F(SimCli, MissingDurationIsRejected) {

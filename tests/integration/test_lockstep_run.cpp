@@ -17,6 +17,7 @@ namespace fs = std::filesystem;
 
 constexpr int kDomainPaper = 52;
 constexpr int kDomainExample = 53;
+constexpr int kDomainThreeAxes = 55;
 
 fs::path scratch(const std::string& name) {
   return test::scratch_dir("lockstep", name);
@@ -75,6 +76,14 @@ TEST(LockstepRun, AGraphOfItsOwnRecordsWhatTheSimulatorRecordsToo) {
                         {"duration_s=3", "components.log.path=" + (dir / "x_s.csv").string()},
                         kDomainExample, "example");
   fs::remove_all(dir);
+}
+
+TEST(LockstepRun, ThreeAxesAcrossSixProcessesRecordWhatTheSimulatorRecords) {
+  // Every sample carries all three axes on the wire; the box's x and y faces just inside where
+  // the slave starts, so its walls push from the first tick and their law travels too.
+  expect_same_recording(std::string(TETHER_SOURCE_DIR) + "/deployment/three-axis-box.yaml",
+                        {"duration_s=3", "environment.box.max=[-0.051, -0.0505, 0]"},
+                        kDomainThreeAxes, "three-axes");
 }
 
 }  // namespace

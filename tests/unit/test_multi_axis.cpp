@@ -277,5 +277,18 @@ TEST(MultiAxisFrame, AContactNormalNeedsTheSameDeviceOnEveryAxis) {
   }
 }
 
+TEST(MultiAxisDeployment, AControllerWrittenForOneAxisRefusesMore) {
+  try {
+    runtime::load_deployment(test::source_path("deployment/controllers/paper-pd-damping.yaml"),
+                             {"axes=2", "components.operator.intent_1=[[0, 0]]"});
+    FAIL() << "the P+damping controller on two axes";
+  } catch (const runtime::DeploymentError& e) {
+    EXPECT_NE(std::string(e.what()).find("components.pd_master: handles one axis only "
+                                         "(the deployment has axes: 2)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace tether
