@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(tether-bench bench_controller.cpp bench_simulation.cpp bench_table.cpp)
+add_executable(tether-bench bench_controller.cpp bench_simulation.cpp bench_table.cpp bench_axes.cpp)
 target_link_libraries(tether-bench PRIVATE tether_components tether_runtime benchmark::benchmark_main)
 target_compile_definitions(tether-bench PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The 7x7 piece exponential alone: Eigen's exp() against model::expm in one run.
