@@ -145,7 +145,17 @@ class DeviceIntegrator {
         t_ = target;
         break;
       }
-      model::rk4_step_axes(state_.data(), axes_, t_, h, a);
+      if (axes_ == 1) {
+        // One axis: the scalar step (the same bits), which the compiler inlines whole; the
+        // loops of the N-axis one cost the paper's run about a quarter of its speed.
+        state_[0] = model::rk4_step(state_[0], t_, h, [&](double tt, const model::AxisState& s) {
+          double acc;
+          a(tt, &s, &acc);
+          return acc;
+        });
+      } else {
+        model::rk4_step_axes(state_.data(), axes_, t_, h, a);
+      }
       t_ += h;
     }
   }

@@ -201,14 +201,15 @@ class AdaptiveMpcComponent : public fw::Component {
     identifying_ = tm.identifying ? 1.0 : 0.0;
     f_cs_ = cmd.f_cs;
     f_cm_ = cmd.f_cm;
+    // Each core's, as its last step left it: what tm has for axis 0, frozen or not.
     for (std::size_t a = 0; a < controller_.axes(); ++a) {
-      const model::Theta& th = tm.theta_of(a);
-      for (int i = 0; i < 7; ++i) theta_[a][i] = th(i);
-      y_[a][0] = tm.y_of(a)(0);
-      y_[a][1] = tm.y_of(a)(1);
+      const AxisTelemetry& at = controller_.axis_telemetry(a);
+      for (int i = 0; i < 7; ++i) theta_[a][i] = at.theta(i);
+      y_[a][0] = at.y(0);
+      y_[a][1] = at.y(1);
       for (int i = 0; i < 6; ++i) {
-        X_[a][i] = tm.X_of(a)(i);
-        xhat_[a][i] = tm.xhat_of(a)(i);
+        X_[a][i] = at.X(i);
+        xhat_[a][i] = at.xhat(i);
       }
     }
   }

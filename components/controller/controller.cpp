@@ -260,18 +260,17 @@ void Controller::advance_tools(const DeviceSample& ms, const DeviceSample& ss, d
 
 void Controller::telemetry(const model::ControllerStep& s, std::size_t axis,
                            const model::Vec6& X) {
+  AxisTelemetry& a = axes_[axis]->tm;
+  a.X = X;
+  a.xhat = s.xhat;
+  a.theta = s.theta;
+  a.y = s.y;
+  if (axis > 0) return;
   ControllerTelemetry& tm = telemetry_;
-  if (axis == 0) {
-    tm.X = X;
-    tm.xhat = s.xhat;
-    tm.theta = s.theta;
-    tm.y = s.y;
-  } else {
-    tm.X_more[axis - 1] = X;
-    tm.xhat_more[axis - 1] = s.xhat;
-    tm.theta_more[axis - 1] = s.theta;
-    tm.y_more[axis - 1] = s.y;
-  }
+  tm.X = X;
+  tm.xhat = s.xhat;
+  tm.theta = s.theta;
+  tm.y = s.y;
 }
 
 ControllerOutput Controller::step(long k, const ControllerInputs& in) {
@@ -289,13 +288,12 @@ ControllerOutput Controller::step(long k, const ControllerInputs& in) {
     return out;
   }
   // In the contact frame when there is one (copies: the inputs are the ports' samples).
-  DeviceSample ms_frame, ss_frame;
   if (framed_) {
-    to_frame(*in.master, ms_frame);
-    to_frame(*in.slave, ss_frame);
+    to_frame(*in.master, master_frame_);
+    to_frame(*in.slave, slave_frame_);
   }
-  const DeviceSample& ms = framed_ ? ms_frame : *in.master;
-  const DeviceSample& ss = framed_ ? ss_frame : *in.slave;
+  const DeviceSample& ms = framed_ ? master_frame_ : *in.master;
+  const DeviceSample& ss = framed_ ? slave_frame_ : *in.slave;
   const bool fresh = ss.stamp > last_slave_stamp_;
   last_slave_stamp_ = std::max(last_slave_stamp_, ss.stamp);
 

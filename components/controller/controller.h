@@ -84,15 +84,16 @@ struct ControllerTelemetry {
   model::Vec2 y = model::Vec2::Zero();
   double lambda = 0.0;       // output gain λ used this step (scheduled in the robust profile)
   bool identifying = false;  // θ̂ adapted this step (false from a refused command until its echo)
-  // Axes 1 and up (the fields above are axis 0's).
-  std::array<model::Vec6, kMaxAxes - 1> X_more = zeros<model::Vec6, kMaxAxes - 1>();
-  std::array<model::Vec6, kMaxAxes - 1> xhat_more = zeros<model::Vec6, kMaxAxes - 1>();
-  std::array<model::Theta, kMaxAxes - 1> theta_more = zeros<model::Theta, kMaxAxes - 1>();
-  std::array<model::Vec2, kMaxAxes - 1> y_more = zeros<model::Vec2, kMaxAxes - 1>();
-  const model::Vec6& X_of(std::size_t i) const { return i ? X_more[i - 1] : X; }
-  const model::Vec6& xhat_of(std::size_t i) const { return i ? xhat_more[i - 1] : xhat; }
-  const model::Theta& theta_of(std::size_t i) const { return i ? theta_more[i - 1] : theta; }
-  const model::Vec2& y_of(std::size_t i) const { return i ? y_more[i - 1] : y; }
+};
+
+// One axis' core: what it observed and predicted, and its estimate (axis 0's are also in
+// ControllerTelemetry). Kept apart so that the telemetry a step returns stays as small as on
+// one axis: it is copied a few times a tick.
+struct AxisTelemetry {
+  model::Vec6 X = model::Vec6::Zero();
+  model::Vec6 xhat = model::Vec6::Zero();
+  model::Theta theta = model::Theta::Zero();
+  model::Vec2 y = model::Vec2::Zero();
 };
 
 struct ControllerOutput {
@@ -132,6 +133,8 @@ class Controller {
     return axes_[axis]->core;
   }
   const model::RoundTripEstimator& round_trip() const { return round_trip_; }
+  // Axis i's core as its last step left it (held through a gap and a freeze).
+  const AxisTelemetry& axis_telemetry(std::size_t axis) const { return axes_[axis]->tm; }
 
  private:
   // One axis' core and the tool it synthesises from that axis' forces.
@@ -141,6 +144,7 @@ class Controller {
     model::AdaptivePredictiveController core;
     model::VirtualTool tool;
     model::Theta resumed_theta = model::Theta::Zero();
+    AxisTelemetry tm;
   };
   // The frame the cores run in (contact_normal): rows are its axes in device coordinates.
   using Frame = std::array<std::array<double, kMaxAxes>, kMaxAxes>;
@@ -158,6 +162,7 @@ class Controller {
   // at an offset of 8 mod 16 in the object that faulted.
   alignas(16) Frame frame_{};
   bool framed_ = false;
+  DeviceSample master_frame_, slave_frame_;  // the inputs in the frame (members: no per-step init)
   std::vector<std::unique_ptr<Axis>> axes_;
   model::RoundTripEstimator round_trip_;
   double last_slave_stamp_ = -1e300;

@@ -90,12 +90,29 @@ struct SlaveWallDynamics {
   std::size_t axes = 1;
   // a[i] from the state of every axis (contact couples them) and the force on each.
   void acceleration(const AxisState* s, const double* f_cs, double* a) const {
+    if (axes == 1) {
+      a[0] = acceleration1(s[0], f_cs[0]);
+      return;
+    }
     AxisValues fe;
     contact_forces(*walls, axes, s, fe.data());
     for (std::size_t i = 0; i < axes; ++i) {
       const Impedance& z = slave[i];
       a[i] = (f_cs[i] - fe[i] - z.damping * s[i].v - z.stiffness * s[i].x) / z.mass;
     }
+  }
+  // One axis: the same arithmetic without the loops over axes, which RK4's forty calls a
+  // period made a quarter of the slave's cost.
+  double acceleration1(const AxisState& s, double f_cs) const {
+    double fe = 0.0;
+    for (std::size_t w = 0; w < walls->count; ++w) {
+      const Wall& wall = walls->wall[w];
+      const double p = wall.normal[0] * s.x - wall.offset;
+      if (p <= 0.0) continue;
+      fe += wall.normal[0] * std::max(0.0, wall.stiffness * p + wall.damping * (wall.normal[0] * s.v));
+    }
+    const Impedance& z = slave[0];
+    return (f_cs - fe - z.damping * s.v - z.stiffness * s.x) / z.mass;
   }
 };
 
@@ -121,8 +138,8 @@ AxisState rk4_step(const AxisState& s, double t, double h, const Accel& accel) {
 // axis' state (a wall's normal couples them). Axis by axis, the arithmetic of rk4_step.
 template <class Accel>
 void rk4_step_axes(AxisState* s, std::size_t n, double t, double h, const Accel& accel) {
-  AxesState s2, s3, s4;
-  AxisValues k1v, k2v, k3v, k4v;
+  AxesState s2{}, s3{}, s4{};
+  AxisValues k1v{}, k2v{}, k3v{}, k4v{};  // zeroed: accel fills only the first n
   accel(t, s, k1v.data());
   for (std::size_t i = 0; i < n; ++i) s2[i] = {s[i].x + 0.5 * h * s[i].v, s[i].v + 0.5 * h * k1v[i]};
   accel(t + 0.5 * h, s2.data(), k2v.data());

@@ -1,5 +1,7 @@
 #include "slave/slave.h"
 
+#include <algorithm>
+
 #include "model/device_dynamics.h"
 
 namespace tether {
@@ -17,7 +19,11 @@ void SlaveDevice::resume(const model::AxesState& last, double t_last) {
 
 DeviceSample SlaveDevice::step(double t, const SlaveInputs& in) {
   if (in.env) {
-    env_ = *in.env;
+    // The walls it has, not the whole array: a copy a tick of kMaxWalls walls cost the paper's
+    // run a few percent.
+    env_.stamp = in.env->stamp;
+    env_.walls.count = in.env->walls.count;
+    std::copy_n(in.env->walls.wall.begin(), in.env->walls.count, env_.walls.wall.begin());
     has_env_ = true;
   }
   const std::size_t n = integ_.axes();

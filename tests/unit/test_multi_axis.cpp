@@ -232,7 +232,7 @@ TEST_P(MultiAxisController, EachAxisCoreIsTheSingleAxisControllerOnThatAxisBitFo
       const ControllerOutput one = single[i].step(k, {&mi, &si});
       ASSERT_EQ(bits(out.command.f_cs[i]), bits(one.command.f_cs[0])) << "k " << k << " axis " << i;
       ASSERT_EQ(bits(out.command.f_cm[i]), bits(one.command.f_cm[0])) << "k " << k << " axis " << i;
-      ASSERT_TRUE(test::same_bits(out.telemetry.theta_of(i), one.telemetry.theta));
+      ASSERT_TRUE(test::same_bits(multi.axis_telemetry(i).theta, one.telemetry.theta));
       if (i == 0) {
         ASSERT_EQ(bits(out.telemetry.m), bits(one.telemetry.m));
         ASSERT_EQ(bits(out.telemetry.q), bits(one.telemetry.q));
@@ -262,7 +262,7 @@ TEST(MultiAxisFrame, AContactNormalAlongADeviceAxisChangesNothing) {
       ASSERT_EQ(a.command.f_cs[i], b.command.f_cs[i]) << "k " << k << " axis " << i;
       ASSERT_EQ(a.command.f_cm[i], b.command.f_cm[i]) << "k " << k << " axis " << i;
     }
-    ASSERT_TRUE(test::same_bits(a.telemetry.theta_of(1), b.telemetry.theta_of(0)));
+    ASSERT_TRUE(test::same_bits(plain.axis_telemetry(1).theta, rotated.axis_telemetry(0).theta));
   }
 }
 
