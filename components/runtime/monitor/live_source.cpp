@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "framework/param_find.h"
@@ -162,6 +163,14 @@ struct LiveSource::Impl {
     }
     if (spec.curated) {
       sources[spec.curated_index] = std::move(src);
+      // The virtual tool is one axis': where the recording has x_m, f_h, f_e and x_t, not
+      // a column per axis, the monitor steps it.
+      if (spec.curated_index == static_cast<std::size_t>(Stream::kMaster)) {
+        master_cols = {column_index(spec, "x_m"), column_index(spec, "f_h")};
+      }
+      if (spec.curated_index == static_cast<std::size_t>(Stream::kSlave)) {
+        slave_cols = {column_index(spec, "f_e"), column_index(spec, "x_t")};
+      }
       return;
     }
     OwnStream own;
@@ -177,8 +186,8 @@ struct LiveSource::Impl {
     for (std::size_t st = 0; st < kStreams; ++st) {
       const auto& src = sources[st];
       bool mine = false;
-      float v[16] = {};
-      for (std::size_t c = 0; c < src.size() && c < 16; ++c) {
+      float v[kMaxCuratedColumns] = {};
+      for (std::size_t c = 0; c < src.size(); ++c) {
         if (src[c].node != node) continue;
         mine = true;
         v[c] = src[c].signal < m.values().size() ? static_cast<float>(m.values()[src[c].signal])
@@ -188,10 +197,18 @@ struct LiveSource::Impl {
       const auto s = static_cast<Stream>(st);
       if (s == Stream::kTelemetry) {
         const bool active = active_signal < m.values().size() && m.values()[active_signal] > 0.5;
-        v[14] = m.mode() ? 2.0f : active ? 1.0f : 0.0f;  // 0 waiting, 1 active, 2 safe
+        v[src.size() - 1] = m.mode() ? 2.0f : active ? 1.0f : 0.0f;  // 0 waiting, 1 active, 2 safe
       }
-      if (s == Stream::kMaster) remember_master(v);
-      if (s == Stream::kSlave) v[2] = tool_x(t, v[1]);
+      if (s == Stream::kMaster && master_cols.first != StreamColumn::kNone &&
+          master_cols.second != StreamColumn::kNone) {
+        remember_master(v[master_cols.first], v[master_cols.second]);
+      }
+      if (s == Stream::kSlave && slave_cols.second != StreamColumn::kNone) {
+        // Without its one-axis input, a gap, as replay has it.
+        v[slave_cols.second] = slave_cols.first != StreamColumn::kNone
+                                   ? tool_x(t, v[slave_cols.first])
+                                   : std::nanf("");
+      }
       store.push(s, t, v);
     }
     // Its own stream, if the curated ones do not draw it: only this listener writes it.
@@ -204,10 +221,10 @@ struct LiveSource::Impl {
       store.push(own.index, t, own.values.data());
     }
   }
-  void remember_master(const float* v) {
+  void remember_master(float x, float f) {
     std::lock_guard<std::mutex> lock(mu);
-    master_x = v[0];
-    master_f = v[1];
+    master_x = x;
+    master_f = f;
     has_master = true;
   }
   // The delay-free virtual tool driven by the true forces, as the recording's x_t: stepped
@@ -282,6 +299,9 @@ struct LiveSource::Impl {
   runtime::Graph graph;
   runtime::RecordingLayout layout;
   std::vector<ColumnSource> sources[kStreams];
+  // The tool's inputs and output in the master's and the slave's rows: (x_m, f_h), (f_e, x_t).
+  std::pair<std::size_t, std::size_t> master_cols{StreamColumn::kNone, StreamColumn::kNone};
+  std::pair<std::size_t, std::size_t> slave_cols{StreamColumn::kNone, StreamColumn::kNone};
   // An instance's own stream: its index in the plan, the signals of its columns, a buffer.
   struct OwnStream {
     std::size_t index = 0;

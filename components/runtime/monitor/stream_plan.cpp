@@ -1,6 +1,9 @@
 #include "runtime/monitor/stream_plan.h"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include "model/device_dynamics.h"
 
 namespace tether::monitor {
 
@@ -41,6 +44,29 @@ namespace {
 using runtime::Column;
 using runtime::RecordingLayout;
 
+StreamColumn recorded(const RecordingLayout& layout, const std::string& name, std::size_t at) {
+  return {name, layout.columns()[at].unit, at, true};
+}
+
+// The columns of the curated column `name`: the recording's `name`; else, on more axes than
+// one, its `name.0`, `name.1`, ... (model::kMaxAxes at most); else one column the graph does
+// not record (drawn when the monitor derives it).
+void add_columns(const RecordingLayout& layout, const std::string& name, StreamSpec& s) {
+  const std::size_t at = layout.index(name);
+  if (at != RecordingLayout::kNone) {
+    s.columns.push_back(recorded(layout, name, at));
+    return;
+  }
+  const std::size_t before = s.columns.size();
+  for (std::size_t i = 0; i < model::kMaxAxes; ++i) {
+    const std::string axis = name + "." + std::to_string(i);
+    const std::size_t a = layout.index(axis);
+    if (a == RecordingLayout::kNone) break;
+    s.columns.push_back(recorded(layout, axis, a));
+  }
+  if (s.columns.size() == before) s.columns.push_back({name, "", RecordingLayout::kNone, false});
+}
+
 // A curated stream's columns, sourced from the layout by name. What the monitor derives is
 // drawn when what it derives it from is recorded.
 StreamSpec curated(const RecordingLayout& layout, Stream which) {
@@ -48,13 +74,11 @@ StreamSpec curated(const RecordingLayout& layout, Stream which) {
   s.name = stream_name(which);
   s.curated = true;
   s.curated_index = static_cast<std::size_t>(which);
-  for (const std::string& c : stream_columns(which)) {
-    StreamColumn col{c, "", layout.index(c), false};
-    if (col.layout != RecordingLayout::kNone) {
-      col.unit = layout.columns()[col.layout].unit;
-      col.drawn = true;
-    }
-    s.columns.push_back(std::move(col));
+  for (const std::string& c : stream_columns(which)) add_columns(layout, c, s);
+  if (s.columns.size() > kMaxCuratedColumns) {  // a new curated column without a larger bound
+    throw std::logic_error(std::string("monitor: stream ") + s.name + " has " +
+                           std::to_string(s.columns.size()) + " columns, more than " +
+                           std::to_string(kMaxCuratedColumns));
   }
   if (which == Stream::kTelemetry) {
     s.columns.back().drawn = layout.index("active") != RecordingLayout::kNone;  // mode
@@ -108,6 +132,13 @@ std::vector<StreamSpec> plan_streams(const RecordingLayout& layout, const runtim
     out.push_back(std::move(s));
   }
   return out;
+}
+
+std::size_t column_index(const StreamSpec& s, const std::string& name) {
+  for (std::size_t c = 0; c < s.columns.size(); ++c) {
+    if (s.columns[c].name == name) return c;
+  }
+  return StreamColumn::kNone;
 }
 
 }  // namespace tether::monitor

@@ -3,7 +3,8 @@
 // trip), each with only the columns this graph records, and one stream of its own for every
 // instance none of whose recorded signals a curated stream draws (a controller, a device or
 // a logger of a user's graph). Live and replay fill the same plan, so a run looks the same in
-// both.
+// both. A quantity recorded with a value per axis (x_m.0, x_m.1, ... on more axes than one)
+// keeps a column per axis in its curated stream, so every axis is drawn.
 #pragma once
 
 #include <limits>
@@ -22,6 +23,10 @@ constexpr std::size_t kStreams = 5;
 // The curated streams' columns, as the dashboard names them, and their names.
 const std::vector<std::string>& stream_columns(Stream s);
 const char* stream_name(Stream s);
+
+// The most columns a curated stream of a plan has: each of its columns on the most axes. The
+// hosts fill a row of a curated stream on the stack, in the 1 kHz listeners.
+constexpr std::size_t kMaxCuratedColumns = 96;
 
 struct StreamColumn {
   static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
@@ -46,8 +51,12 @@ struct StreamSpec {
 std::vector<StreamSpec> curated_streams();
 
 // The plan of a deployment. A curated stream keeps all its columns (the hosts fill them by
-// position) and is left out when this graph records none of them.
+// position) and is left out when this graph records none of them. A column the recording has
+// only per axis (`x_m.0`, `x_m.1`, ... and no `x_m`) becomes those columns, in axis order.
 std::vector<StreamSpec> plan_streams(const runtime::RecordingLayout& layout,
                                      const runtime::Graph& g);
+
+// The position of the column `name` in a stream; StreamColumn::kNone when it has none.
+std::size_t column_index(const StreamSpec& s, const std::string& name);
 
 }  // namespace tether::monitor

@@ -31,7 +31,7 @@ const CHARTS = [
     ['master', 'f_h', 'f_h', 1, '#1565c0'],
     ['slave', 'f_e', 'f_e', 1, '#ef6c00'],
     ['operator', 'fh_star', 'f_h*', 1, '#9e9e9e']] },
-  { id: 'theta', title: 'θ̂ within its bounds: (θ̂ − min)/(max − min), 0 and 1 are the bounds', series: [
+  { id: 'theta', title: 'θ̂ within its bounds: (θ̂ − min)/(max − min), 0 and 1 are the bounds', perQuantity: true, series: [
     ['telemetry', 'theta1', 'K1/M1', 'theta0', '#1565c0'],
     ['telemetry', 'theta2', 'D1/M1', 'theta1', '#ef6c00'],
     ['telemetry', 'theta3', '1/M1', 'theta2', '#2e7d32'],
@@ -43,6 +43,40 @@ const CHARTS = [
 const THETA_NAMES = ['K1/M1', 'D1/M1', '1/M1', 'fh*/M1', 'K2/M2', 'D2/M2', '1/M2'];
 const PALETTE = ['#1565c0', '#ef6c00', '#2e7d32', '#c62828', '#6a1b9a', '#00838f', '#5d4037',
   '#9e9e9e'];
+// On more axes than one: a colour per axis, and a dash per quantity of a chart.
+const DASHES = [undefined, [8, 4], [2, 3]];
+
+// The θ̂ table's columns: '' for one axis, '.0', '.1', ... on more; none without θ̂.
+let thetaAxes = [''];
+
+// The suffixes of the columns a quantity has in this run: [''] for its own column, ['.0',
+// '.1', ...] when it is recorded per axis, [] when it is not drawn.
+function axesOf(drawn, stream, column) {
+  if (drawn.has(stream + '.' + column)) return [''];
+  const out = [];
+  for (let i = 0; drawn.has(`${stream}.${column}.${i}`); i++) out.push('.' + i);
+  return out;
+}
+
+// A curated chart of a run with a column per axis: each series becomes a line per axis, in
+// the axis' colour and the series' dash; a chart `perQuantity` (θ̂: seven estimates on each
+// axis) becomes a chart per series instead, with a line per axis.
+function perAxisCharts(c, axes) {
+  // Labelled by the quantity's label, or for a chart of one quantity by its column's name.
+  const lines = (s, j, suffixes) => suffixes.map((a, i) => {
+    const label = (c.perQuantity ? s[1] : s[2]) + a;
+    const line = [s[0], s[1] + a, label, s[3], PALETTE[i % PALETTE.length]];
+    return DASHES[j % DASHES.length] ? [...line, DASHES[j % DASHES.length]] : line;
+  });
+  if (!c.perQuantity) {
+    return [{ ...c, series: c.series.flatMap((s, j) => lines(s, j, axes[j])) }];
+  }
+  return c.series.map((s, j) => ({
+    id: `${c.id}-${j + 1}`,
+    title: `θ̂${j + 1} = ${s[2]} as (θ̂ − min)/(max − min), a line per axis`,
+    series: lines(s, 0, axes[j]),
+  })).filter((x) => x.series.length);
+}
 
 // The charts of this run, from the server's plan of it (meta.streams): each curated chart
 // with the series this graph records (none: no chart), then, for every stream of its own (an
@@ -54,9 +88,14 @@ function chartSpecs() {
     for (const c of s.columns) if (c.drawn) drawn.add(s.name + '.' + c.name);
   }
   const specs = [];
+  thetaAxes = [];
   for (const c of CHARTS) {
-    const series = c.series.filter((s) => drawn.has(s[0] + '.' + s[1]));
-    if (series.length) specs.push({ ...c, series });
+    const axes = c.series.map((s) => axesOf(drawn, s[0], s[1]));
+    const perAxis = axes.some((a) => a.length && a[0] !== '');
+    const shown = perAxis ? perAxisCharts(c, axes)
+      : [{ ...c, series: c.series.filter((s, j) => axes[j].length) }];
+    for (const x of shown) if (x.series.length) specs.push(x);
+    if (c.id === 'theta' && shown.some((x) => x.series.length)) thetaAxes = perAxis ? axes[0] : [''];
   }
   for (const s of meta.streams.filter((x) => !x.curated)) {
     const units = [...new Set(s.columns.map((c) => c.unit))];
@@ -127,6 +166,7 @@ function makeCharts() {
       cursor: { drag: { x: false, y: false } },
       series: [{ label: 't [s]' }, ...c.series.map((s) => ({
         label: s[2], stroke: s[4], width: 1, spanGaps: false, points: { show: false },
+        ...(s[5] ? { dash: s[5] } : {}),
       }))],
       axes: [{ label: 't [s]' }, { size: 60 }],
     };
@@ -284,17 +324,27 @@ function renderHealth(rows, seq = null, sent = null) {
 function renderTheta() {
   const body = document.querySelector('#theta tbody');
   body.innerHTML = '';
-  if (!charts.theta) return;  // this graph has no adaptive controller's estimates
+  if (!thetaAxes.length) return;  // this graph has no adaptive controller's estimates
   for (let i = 0; i < 7; i++) {
-    const v = hook.last['telemetry.theta' + (i + 1)];
     const tr = el('tr');
     tr.appendChild(el('td', {}, THETA_NAMES[i]));
     tr.appendChild(el('td', {}, fmt(meta.theta_min[i])));
-    const out = v !== null && v !== undefined && (v < meta.theta_min[i] || v > meta.theta_max[i]);
-    tr.appendChild(el('td', out ? { class: 'out' } : {}, fmt(v, 4)));
+    for (const a of thetaAxes) {  // a value per axis
+      const v = hook.last['telemetry.theta' + (i + 1) + a];
+      const out = v !== null && v !== undefined && (v < meta.theta_min[i] || v > meta.theta_max[i]);
+      tr.appendChild(el('td', out ? { class: 'out' } : {}, fmt(v, 4)));
+    }
     tr.appendChild(el('td', {}, fmt(meta.theta_max[i])));
     body.appendChild(tr);
   }
+}
+
+// The θ̂ table's header: one θ̂ column, or one per axis (θ̂.0, θ̂.1, ...).
+function thetaHeader() {
+  if (thetaAxes.length === 1 && thetaAxes[0] === '') return;
+  const head = document.querySelector('#theta thead tr');
+  head.innerHTML = '';
+  for (const h of ['', 'min', ...thetaAxes.map((a) => 'θ̂' + a), 'max']) head.appendChild(el('th', {}, h));
 }
 
 function bucketWidth() {
@@ -403,10 +453,11 @@ async function main() {
   document.getElementById('run').textContent =
     `${meta.deployment} (${meta.mode}${meta.mode === 'live' ? ', domain ' + meta.domain : ''})`;
   makeCharts();
-  if (!charts.theta) {
+  if (!thetaAxes.length) {
     document.getElementById('theta').hidden = true;
     document.getElementById('theta-title').hidden = true;
   }
+  thetaHeader();
   const sel = document.getElementById('window');
   if (meta.mode === 'replay') {
     // A replay opens on the whole run: a window of exactly its length, first in the list.
