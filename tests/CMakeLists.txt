@@ -17,6 +17,7 @@ add_executable(tether-unit-tests
   unit/test_topology.cpp
   unit/test_monitor_decimator.cpp
   unit/test_monitor_plan.cpp
+  unit/test_monitor_axes.cpp
   unit/test_deployment_bounds.cpp
   unit/test_graph_controller.cpp
   unit/test_relay_faults.cpp
@@ -156,6 +157,14 @@ if(TETHER_EXAMPLES)
     RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77
     ENVIRONMENT "TETHER_BIN=$<TARGET_FILE:tether>;TETHER_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/monitor;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules;DOMAIN=222")
 endif()
+
+# A run of three axes on the dashboard: deployment/three-axis-box.yaml simulated for 3 s and
+# replayed in headless Chromium (no DDS): a line per axis of each quantity in its chart.
+add_test(NAME e2e.MonitorAxes
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/monitor_axes.cjs)
+set_tests_properties(e2e.MonitorAxes PROPERTIES
+  TIMEOUT 180 SKIP_RETURN_CODE 77
+  ENVIRONMENT "TETHER_BIN=$<TARGET_FILE:tether>;TETHER_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/monitor;NODE_PATH=${CMAKE_BINARY_DIR}/web/node_modules")
 
 # Live-stream fidelity in headless Chromium: the page against /api/range, with a stream that
 # arrives 300 ms late (tether-monitor-feed's synthetic data on the real server and page).

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +50,7 @@ class PlotCli : public ::testing::Test {
         {"constant-relay", {"paper", {"duration_s=2", "relay={round_trip: {constant: 0.05}}"}}},
         {"expression",
          {"paper", {"duration_s=2", "relay={round_trip: {expression: 0.05 + 0.02*sin(t)}}"}}},
+        {"box3", {"three-axis-box", {"duration_s=3"}}},
     };
     const fs::path folder = *dir_ / "runs" / name;
     if (!fs::exists(folder)) {
@@ -353,6 +355,72 @@ TEST_F(PlotCli, OverlayOfABoundedAndADivergedRunCoversBoth) {
   EXPECT_LT(hi, 200.0);
   EXPECT_LE(lo, -0.3);
   for (const char* f : {"tracking.png", "delay.png"}) EXPECT_TRUE(fs::exists(o / f)) << f;
+}
+
+TEST_F(PlotCli, ARunOfThreeAxesDrawsALinePerAxisOfEachQuantity) {
+  const fs::path o = out("box3");
+  ASSERT_EQ(plot({run("box3"), "--out", o.string(), "--keep-script", "--format", "svg"}), 0)
+      << output_;
+  for (const char* f : {"tracking.svg", "delay.svg"}) EXPECT_TRUE(fs::exists(o / f)) << f;
+  const std::string script = test::read_text((o / "tracking.gp").string());
+  // Axis 0 in the one-axis columns; axes 1 and 2 in blocks of 9 after column 15 (x_m, x_s,
+  // x_t, f_h, f_e, f_h*, x_m - x_s, x_m - x_t, f_h - f_e).
+  const auto column = [](int one_axis, int axis) {
+    return axis == 0 ? one_axis : 16 + (axis - 1) * 9 + (one_axis - 2);
+  };
+  const std::vector<std::pair<std::string, std::vector<std::pair<int, std::string>>>> panels = {
+      {"(a) position tracking", {{2, "x_m master"}, {3, "x_s slave"}}},
+      {"(b) force tracking", {{5, "f_h hand"}, {6, "f_e environment"}, {7, "f@_h^* intent"}}},
+      {"(c) position errors", {{8, "x_m − α_p x_s"}}},
+      {"(d) force error", {{10, "f_h − α_f f_e"}}},
+  };
+  for (const auto& [heading, curves] : panels) {
+    const std::string p = panel_of(script, heading);
+    ASSERT_FALSE(p.empty()) << heading;
+    for (const auto& [one_axis, label] : curves) {
+      for (int axis = 0; axis < 3; ++axis) {
+        // The curve of that column, up to the next curve: keyed with its axis.
+        const std::string curve =
+            "'plot-data-1.tsv' u 1:" + std::to_string(column(one_axis, axis)) + " ";
+        const auto at = p.find(curve);
+        ASSERT_NE(at, std::string::npos) << heading << ": " << curve << "\n" << p;
+        const std::string drawn = p.substr(at, p.find("'plot-data", at + 1) - at);
+        const std::string key = "t '" + label + ", axis " + std::to_string(axis) + "'";
+        EXPECT_NE(drawn.find(key), std::string::npos) << heading << ": " << drawn;
+      }
+    }
+  }
+  // No delay-free tool (one axis'), no wall at x = 0 (the box's faces are the environment's).
+  EXPECT_EQ(script.find("x_t"), std::string::npos);
+  EXPECT_EQ(script.find("wall, x = 0"), std::string::npos);
+  // The data: each axis' own columns of recording.csv (alpha_p = 1 in the scenario).
+  const std::string rec = run("box3") + "/recording.csv";
+  const fs::path data = o / "plot-data-1.tsv";
+  const auto xs2 = data_column(data, column(3, 2));
+  const auto e1 = data_column(data, column(8, 1));
+  const auto rec_xs2 = test::csv_column(rec, "x_s.2");
+  const auto xm1 = test::csv_column(rec, "x_m.1"), xs1 = test::csv_column(rec, "x_s.1");
+  ASSERT_EQ(xs2.size(), rec_xs2.size());
+  ASSERT_EQ(e1.size(), xm1.size());
+  ASSERT_EQ(data_column(data, 33).size(), xm1.size()) << "33 columns: 15 and 9 per further axis";
+  EXPECT_TRUE(data_column(data, 34).empty());
+  double moved = 0.0;
+  for (std::size_t i = 0; i < xs2.size(); ++i) {
+    EXPECT_NEAR(xs2[i], rec_xs2[i] * 1e3, 1e-4 + 1e-5 * std::abs(xs2[i])) << "row " << i;
+    EXPECT_NEAR(e1[i], (xm1[i] - xs1[i]) * 1e3, 1e-4 + 1e-5 * std::abs(e1[i])) << "row " << i;
+    moved = std::max(moved, std::abs(rec_xs2[i] - rec_xs2[0]));
+  }
+  EXPECT_GT(moved, 1e-4) << "a column that moves, so another axis' would differ";
+  // What gnuplot drew: the keys name the axes.
+  const std::string svg = test::read_text((o / "tracking.svg").string());
+  EXPECT_NE(svg.find("axis 2"), std::string::npos);
+}
+
+TEST_F(PlotCli, AnOverlayOfARunOfSeveralAxesIsRefused) {
+  const fs::path o = out("box3-overlay");
+  expect_refused({run("box3"), run("measured"), "--out", o.string()},
+                 run("box3") + ": 3 axes: an overlay draws runs of one axis");
+  EXPECT_FALSE(fs::exists(o));
 }
 
 TEST_F(PlotCli, EachFormatWritesItsKindOfFile) {

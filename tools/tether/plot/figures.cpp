@@ -6,9 +6,12 @@ namespace {
 const char* const kSolid = "1";
 const char* const kDashed = "(8,4)";
 const char* const kDotted = "(2,3)";
-}  // namespace
 
-const FigureDef& tracking_figure() {
+// The axes' colours on more axes than one: as an overlay's runs.
+constexpr const char* kAxisColours[] = {"#1f77b4", "#d62728", "#2ca02c",
+                                        "#9467bd", "#ff7f0e", "#8c564b"};
+
+const FigureDef& single_axis_tracking() {
   static const FigureDef def{"tracking",
                              {
                                  {"(a) position tracking",
@@ -37,6 +40,36 @@ const FigureDef& tracking_figure() {
                                   false,
                                   true},
                              }};
+  return def;
+}
+
+// A panel's curves once per axis: grouped by quantity, each axis in its colour, each
+// quantity in its dash, and the key naming the axis. The delay-free tool is of one axis.
+Panel per_axis(const Panel& one, std::size_t axes) {
+  Panel p = one;
+  p.curves.clear();
+  for (const Curve& c : one.curves) {
+    if (c.column == kXt || c.column == kToolError) continue;
+    for (std::size_t i = 0; i < axes; ++i) {
+      Curve a = c;
+      a.column = data_column(static_cast<Series>(c.column), i);
+      a.label = c.label + ", axis " + std::to_string(i);
+      a.colour = kAxisColours[i % (sizeof kAxisColours / sizeof kAxisColours[0])];
+      p.curves.push_back(a);
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+FigureDef tracking_figure(std::size_t axes) {
+  if (axes == 1) return single_axis_tracking();
+  FigureDef def = single_axis_tracking();
+  for (Panel& p : def.panels) p = per_axis(p, axes);
+  // The walls of several axes are the environment's (a box's faces, an oblique plane), not
+  // x = 0 on every axis.
+  def.panels[0].wall = false;
   return def;
 }
 

@@ -4,6 +4,8 @@
 //             linear, positions and force apart;
 //   delay:    the delay model — the round trip the relay imposed, what the controller
 //             measured minus that, dq/dt and the margin 1 - dd/dt, the model's own error.
+// A run of several axes has the tracking figure's panels with a line per axis of each
+// quantity, in the axis' colour and the quantity's dash.
 #pragma once
 
 #include <string>
@@ -14,7 +16,7 @@
 namespace tether::plot {
 
 struct Curve {
-  Series column;
+  int column;          // of the data file (data_column)
   std::string label;   // enhanced text
   std::string colour;  // of a figure of one run; an overlay colours by run
   std::string dash;    // gnuplot dash type: "1" solid, "(8,4)" dashed, ...
@@ -41,7 +43,8 @@ struct FigureDef {
   bool marks_contact = true;  // the first contact, as a line across every panel
 };
 
-const FigureDef& tracking_figure();
+// The tracking figure of a run of `axes` axes (1: the paper's figure).
+FigureDef tracking_figure(std::size_t axes = 1);
 const FigureDef& delay_figure();
 
 }  // namespace tether::plot

@@ -35,6 +35,14 @@ Plan plan(const PlotOptions& o) {
                          " run folders: give --out DIR for the figures that overlay them");
   }
   for (const std::string& d : o.run_dirs) p.runs.push_back(read_run(d));
+  // An overlay's colours are its runs, so the axes of a run of several would be told apart
+  // only by the key's order.
+  for (const Run& r : p.runs) {
+    if (p.runs.size() > 1 && r.facts.axes > 1) {
+      throw PlotInputError(r.dir + ": " + std::to_string(r.facts.axes) +
+                           " axes: an overlay draws runs of one axis; plot this run alone");
+    }
+  }
   p.out = o.out.empty() ? fs::path(o.run_dirs[0]) / "figures" : fs::path(o.out);
   std::error_code ec;
   fs::create_directories(p.out, ec);
@@ -106,7 +114,8 @@ int draw_all(const Plan& p, const PlotOptions& o) {
   bool failed = false, gnuplot_failed = false;
   try {
     const std::vector<RunLayer> layers = layers_of(p, titles, o.keep_script, scratch);
-    for (const FigureDef* def : {&tracking_figure(), &delay_figure()}) {
+    const FigureDef tracking = tracking_figure(p.runs[0].facts.axes);
+    for (const FigureDef* def : {&tracking, &delay_figure()}) {
       const fs::path fig = draw(p, *def, layers, titles.figure, o.keep_script, scratch);
       if (fig.empty()) {
         failed = gnuplot_failed = true;

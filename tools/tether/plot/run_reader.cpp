@@ -2,11 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "model/device_dynamics.h"
 #include "plot/plot_error.h"
 
 namespace tether::plot {
@@ -52,6 +54,15 @@ void read_summary(const fs::path& path, RunFacts& f) {
     f.divergence_reason = j["divergence_reason"].get<std::string>();
   }
   f.first_contact_s = optional_number(j, "metrics", "first_contact_s");
+  // Written for a run of more axes than one.
+  if (const std::optional<double> axes = optional_number(j, "metrics", "axes")) {
+    if (!(*axes >= 1 && *axes <= static_cast<double>(model::kMaxAxes) &&
+          *axes == std::floor(*axes))) {
+      throw PlotInputError(path.string() + ": \"metrics.axes\" is not 1 to " +
+                           std::to_string(model::kMaxAxes));
+    }
+    f.axes = static_cast<std::size_t>(*axes);
+  }
 }
 
 // A run made with `tether sim --record none` has no recording.csv, and says so here.
@@ -154,21 +165,23 @@ void read_deployment(const fs::path& path, RunFacts& f) {
 
 }  // namespace
 
-const std::vector<std::string>& recorded_columns() {
-  static const std::vector<std::string> names = {"t",
-                                                 "x_m",
-                                                 "x_s",
-                                                 "x_t",
-                                                 "f_h",
-                                                 "f_e",
-                                                 "fh_star",
-                                                 "d",
-                                                 "dq_dt",
-                                                 "delay_margin",
-                                                 "delay_model_error",
-                                                 "tau1",
-                                                 "tau2",
-                                                 "active"};
+std::string axis_column(const std::string& name, std::size_t axis, std::size_t axes) {
+  return axes == 1 ? name : name + "." + std::to_string(axis);
+}
+
+std::vector<std::string> recorded_columns(std::size_t axes) {
+  std::vector<std::string> names = {"t"};
+  for (const char* q : {"x_m", "x_s"}) {
+    for (std::size_t i = 0; i < axes; ++i) names.push_back(axis_column(q, i, axes));
+  }
+  if (axes == 1) names.push_back("x_t");
+  for (const char* q : {"f_h", "f_e", "fh_star"}) {
+    for (std::size_t i = 0; i < axes; ++i) names.push_back(axis_column(q, i, axes));
+  }
+  for (const char* q :
+       {"d", "dq_dt", "delay_margin", "delay_model_error", "tau1", "tau2", "active"}) {
+    names.push_back(q);
+  }
   return names;
 }
 
@@ -191,7 +204,7 @@ Run read_run(const std::string& dir) {
   run.dir = dir;
   read_summary(summary, run.facts);
   read_deployment(dep, run.facts);
-  run.rec = read_columns(rec.string(), recorded_columns());
+  run.rec = read_columns(rec.string(), recorded_columns(run.facts.axes));
   return run;
 }
 

@@ -34,6 +34,7 @@ struct RunFacts {
   std::optional<double> diverged_at_s;
   std::string divergence_reason;
   std::optional<double> first_contact_s;
+  std::size_t axes = 1;  // metrics.axes: a run of several has a column per axis
   // deployment.resolved.yaml
   std::string controller_profile;  // paper or robust
   double constant_delay_s = 0.0;
@@ -49,8 +50,10 @@ struct Run {
   Columns rec;  // the columns in recorded_columns()
 };
 
-// The recording.csv columns the figures use, read by name.
-const std::vector<std::string>& recorded_columns();
+// The recording.csv columns the figures use, read by name: on more axes than one, those of
+// a quantity per axis are `name.0`, `name.1`, ... and there is no x_t.
+std::vector<std::string> recorded_columns(std::size_t axes);
+std::string axis_column(const std::string& name, std::size_t axis, std::size_t axes);
 
 // Reads and checks a run folder. Throws PlotInputError naming the folder, file, line or key.
 Run read_run(const std::string& dir);

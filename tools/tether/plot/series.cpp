@@ -21,54 +21,74 @@ void Extent::add(const Extent& e) {
   add(e.hi);
 }
 
+int data_column(Series s, std::size_t axis) {
+  if (axis == 0 || s < kXm || s > kForceError) return s;
+  return kSeriesEnd + static_cast<int>(axis - 1) * kAxisSeries + (s - kXm);
+}
+
+int data_columns(std::size_t axes) {
+  return kSeriesEnd - 1 + static_cast<int>(axes - 1) * kAxisSeries;
+}
+
 namespace {
 
-// One row of the data file, by Series (index 0 unused).
-using Row = std::array<double, kSeriesEnd>;
+// One row of the data file, by data column (index 0 unused).
+using Row = std::vector<double>;
+
+// One axis' columns of the recording; no x_t on more axes than one (the recording has none).
+struct AxisInputs {
+  const std::vector<double>*xm, *xs, *xt, *fh, *fe, *fh_star;
+};
 
 // The recording's columns, looked up by name once.
 struct Inputs {
-  explicit Inputs(const Columns& c)
+  Inputs(const Columns& c, std::size_t axes)
       : t(c["t"]),
-        xm(c["x_m"]),
-        xs(c["x_s"]),
-        xt(c["x_t"]),
-        fh(c["f_h"]),
-        fe(c["f_e"]),
-        fh_star(c["fh_star"]),
         d(c["d"]),
         dq_dt(c["dq_dt"]),
         margin(c["delay_margin"]),
         model_error(c["delay_model_error"]),
         tau1(c["tau1"]),
         tau2(c["tau2"]),
-        active(c["active"]) {}
-  const std::vector<double>&t, &xm, &xs, &xt, &fh, &fe, &fh_star, &d, &dq_dt, &margin, &model_error,
-      &tau1, &tau2, &active;
+        active(c["active"]) {
+    for (std::size_t i = 0; i < axes; ++i) {
+      const auto at = [&](const char* name) { return &c[axis_column(name, i, axes)]; };
+      axis.push_back({at("x_m"), at("x_s"), axes == 1 ? at("x_t") : nullptr, at("f_h"), at("f_e"),
+                      at("fh_star")});
+    }
+  }
+  const std::vector<double>&t, &d, &dq_dt, &margin, &model_error, &tau1, &tau2, &active;
+  std::vector<AxisInputs> axis;
 };
 
-Row row_at(const Inputs& in, const RunFacts& f, std::size_t i) {
+void row_at(const Inputs& in, const RunFacts& f, std::size_t i, Row& r) {
   const double nan = std::nan("");
   const bool active = in.active[i] > 0.5;  // before the first round trip: nothing measured
   const double imposed =
       monitor::imposed_round_trip(in.t.data(), in.tau1.data(), in.tau2.data(), in.t.size(), i);
-  Row r{};
   r[kTime] = in.t[i];
-  r[kXm] = in.xm[i] * 1e3;
-  r[kXs] = in.xs[i] * 1e3;
-  r[kXt] = in.xt[i] * 1e3;
-  r[kFh] = in.fh[i];
-  r[kFe] = in.fe[i];
-  r[kFhStar] = in.fh_star[i];
-  r[kPosError] = (in.xm[i] - f.alpha_p * in.xs[i]) * 1e3;
-  r[kToolError] = (in.xm[i] - in.xt[i]) * 1e3;
-  r[kForceError] = in.fh[i] - f.alpha_f * in.fe[i];
+  for (std::size_t a = 0; a < in.axis.size(); ++a) {
+    const AxisInputs& x = in.axis[a];
+    const auto at = [&r, a](Series s) -> double& {
+      return r[static_cast<std::size_t>(data_column(s, a))];
+    };
+    const double xm = (*x.xm)[i], xs = (*x.xs)[i], xt = x.xt ? (*x.xt)[i] : nan;
+    const double fh = (*x.fh)[i], fe = (*x.fe)[i];
+    at(kXm) = xm * 1e3;
+    at(kXs) = xs * 1e3;
+    at(kXt) = xt * 1e3;
+    at(kFh) = fh;
+    at(kFe) = fe;
+    at(kFhStar) = (*x.fh_star)[i];
+    at(kPosError) = (xm - f.alpha_p * xs) * 1e3;
+    at(kToolError) = (xm - xt) * 1e3;
+    at(kForceError) = fh - f.alpha_f * fe;
+  }
   r[kImposed] = imposed * 1e3;
   r[kDelayError] = active ? (in.d[i] - imposed) * 1e3 : nan;
   r[kDqDt] = active ? in.dq_dt[i] : nan;
   r[kMargin] = active ? in.margin[i] : nan;
   r[kModelError] = active ? in.model_error[i] * 1e3 : nan;
-  return r;
 }
 
 }  // namespace
@@ -78,11 +98,13 @@ Extents write_series(const Run& run, const std::string& path) {
   if (!f) throw std::runtime_error(path + ": cannot create");
   const double until = run.facts.diverged_at_s ? kUnclippedFraction * *run.facts.diverged_at_s
                                                : std::numeric_limits<double>::infinity();
-  Extents ext;
-  const Inputs in(run.rec);
+  const int columns = data_columns(run.facts.axes);
+  Extents ext(static_cast<std::size_t>(columns) + 1);
+  const Inputs in(run.rec, run.facts.axes);
+  Row r(ext.size());
   for (std::size_t i = 0; i < run.rec.rows(); ++i) {
-    const Row r = row_at(in, run.facts, i);
-    for (int k = kTime; k < kSeriesEnd; ++k) {
+    row_at(in, run.facts, i, r);
+    for (int k = kTime; k <= columns; ++k) {
       // gnuplot reads NaN as a gap; inf would be drawn off the axis, so it is a gap too.
       std::fprintf(f.get(), k == kTime ? "%.6f" : " %.6g",
                    std::isfinite(r[k]) ? r[k] : std::nan(""));

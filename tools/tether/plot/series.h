@@ -1,12 +1,13 @@
 // What the figures draw, computed from a run's recording: positions in mm, forces in N, the
 // signed tracking errors, the round trip the relay imposed and the controller's error on it.
 // Written as one whitespace-separated data file per run for gnuplot, with the extent of each
-// series (which the y axes of a diverged run are clipped to).
+// series (which the y axes of a diverged run are clipped to). A run of several axes has the
+// per-axis series once per axis.
 #pragma once
 
-#include <array>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "plot/run_reader.h"
 
@@ -45,7 +46,16 @@ struct Extent {
 // instead of squashing everything before it flat.
 constexpr double kUnclippedFraction = 0.9;
 
-using Extents = std::array<Extent, kSeriesEnd>;  // indexed by Series (0 unused)
+// The per-axis series, kXm to kForceError. Axis 0's are in the columns above, so the data
+// file of a run of one axis is what it always was; axis i > 0 has a block of its own after
+// kSeriesEnd, in the same order.
+constexpr int kAxisSeries = kForceError - kXm + 1;
+// The data file's column of `s` on `axis` (a series that is not per axis: its own).
+int data_column(Series s, std::size_t axis);
+// The data file's columns, t included, for a run of `axes` axes.
+int data_columns(std::size_t axes);
+
+using Extents = std::vector<Extent>;  // indexed by data column (0 unused)
 
 // Writes the run's data file; returns each series' extent, over the whole run if it stayed
 // bounded, else up to kUnclippedFraction of its divergence time. Throws std::runtime_error
