@@ -99,7 +99,7 @@ add_executable(tether-integration-tests integration/test_distributed.cpp integra
   integration/test_newest_only.cpp integration/test_forged_commands.cpp
   integration/test_relay_faults_run.cpp)
 set(tether_integration_suites DistributedRun PaperRun Kill PaperFigs4To6/ConstantDelayRun NewestOnly
-    ForgedCommands RelayFaultsRun)
+    ForgedCommands RelayFaultsRun SixAxisRun)
 if(TETHER_EXAMPLES)
   target_sources(tether-integration-tests PRIVATE integration/test_examples_run.cpp
                  integration/test_lockstep_run.cpp)

@@ -339,3 +339,36 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace tether
+
+namespace tether {
+namespace {
+
+constexpr int kDomainSixAxes = 56;
+
+// Six axes: every sample carries all six, at 1 kHz on two cores. 26 s: free motion and the
+// first two faces' contacts, under the paper's delay.
+TEST(SixAxisRun, SixAxesRunAt1kHzWithFewerDeadlineMissesThanOnePerMille) {
+  const fs::path dir = temp_dir("six-axes");
+  test::Tether run({"run", std::string(TETHER_SOURCE_DIR) + "/deployment/six-axis-box.yaml",
+                    "--quiet", "--out", (dir / "run").string(), "--set", "duration_s=26", "--set",
+                    "dds.domain=" + std::to_string(kDomainSixAxes)});
+  ASSERT_EQ(run.wait_exit(120), 0) << run.output();
+  const std::string summary = test::read_text((dir / "run/summary.json").string());
+  EXPECT_NE(summary.find("\"diverged\": false"), std::string::npos) << summary;
+  EXPECT_EQ(json_number(summary, "axes"), 6.0);
+  // Every axis recorded, from every tick the merge has.
+  const auto x5 = test::csv_column((dir / "run/recording.csv").string(), "x_s.5");
+  EXPECT_EQ(x5.size(), 26001u);
+  EXPECT_TRUE(std::all_of(x5.begin(), x5.end(), [](double x) { return x < 0.0; }))
+      << "axis 5 stays inside its limits";
+  TETHER_SKIP_IF_OVERLOADED(summary);
+  for (const char* c : {"master", "slave", "controller", "relay"}) {
+    const double misses = json_number(summary, "deadline_misses", c);
+    const double samples = json_number(summary, "samples_in", c);
+    EXPECT_LE(misses, 0.001 * samples) << c << ": " << misses << " misses in " << samples;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tether
