@@ -34,18 +34,20 @@ struct Capture {
 };
 
 const char* scenario(long axes) {
-  return axes == 1 ? "/deployment/paper.yaml"
-                   : (axes == 3 ? "/deployment/three-axis-box.yaml" : "/deployment/six-axis-box.yaml");
+  return axes == 1
+             ? "/deployment/paper.yaml"
+             : (axes == 3 ? "/deployment/three-axis-box.yaml" : "/deployment/six-axis-box.yaml");
 }
 
 Capture capture(long axes) {
-  const rt::Deployment d =
-      rt::load_deployment(std::string(TETHER_SOURCE_DIR) + scenario(axes), {});
+  const rt::Deployment d = rt::load_deployment(std::string(TETHER_SOURCE_DIR) + scenario(axes), {});
   Capture c;
-  c.params = rt::params_of<tether::AdaptiveMpcParams>(d, "controller").controller(d.period_s, d.axes);
+  c.params =
+      rt::params_of<tether::AdaptiveMpcParams>(d, "controller").controller(d.period_s, d.axes);
   rt::LockstepExecutor exec(d);
   const auto& node = exec.graph().nodes()[exec.graph().index("controller")];
-  const auto* m = static_cast<const tether::fw::In<DeviceSample>*>(node.setup->find_input("master"));
+  const auto* m =
+      static_cast<const tether::fw::In<DeviceSample>*>(node.setup->find_input("master"));
   const auto* s = static_cast<const tether::fw::In<DeviceSample>*>(node.setup->find_input("slave"));
   exec.run([&](const rt::RecordRow&) {
     c.master.push_back(m->newest() ? *m->newest() : DeviceSample{});

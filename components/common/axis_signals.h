@@ -18,8 +18,8 @@ inline void axis_signals(fw::Setup& s, const std::string& name, const std::strin
                          fw::SignalLimit limit = fw::SignalLimit::kNone) {
   const std::size_t n = s.axes();
   for (std::size_t i = 0; i < n; ++i) {
-    s.signal(axis_name(name, i, n), unit,
-             n == 1 ? doc : doc + ", axis " + std::to_string(i), values + i, format, limit);
+    s.signal(axis_name(name, i, n), unit, n == 1 ? doc : doc + ", axis " + std::to_string(i),
+             values + i, format, limit);
   }
 }
 

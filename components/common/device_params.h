@@ -13,12 +13,12 @@
 namespace tether {
 
 struct DeviceParams {
-  std::vector<double> mass{1.0};               // [kg] per axis
-  std::vector<double> damping{1.0};            // [N s/m]
-  std::vector<double> stiffness{0.0};          // [N/m]
+  std::vector<double> mass{1.0};                // [kg] per axis
+  std::vector<double> damping{1.0};             // [N s/m]
+  std::vector<double> stiffness{0.0};           // [N/m]
   std::vector<double> initial_position{-0.05};  // [m], at rest
-  std::vector<double> initial_command{0.0};    // force in force before any command arrives [N]
-  double substep_s = 1e-4;                     // RK4 sub-step inside the period
+  std::vector<double> initial_command{0.0};     // force in force before any command arrives [N]
+  double substep_s = 1e-4;                      // RK4 sub-step inside the period
   // Safe mode of the slave: a local PD holding the position where it entered [N/m, N s/m].
   double hold_stiffness = 400.0;
   double hold_damping = 40.0;
@@ -39,14 +39,11 @@ struct DeviceParams {
 
   void visit(fw::Visit& v) {
     v.field("mass", mass, fw::kPerAxis, "kg", "the device's moving mass").required().positive();
-    v.field("damping", damping, fw::kPerAxis, "N s/m", "viscous damping")
-        .required()
-        .non_negative();
+    v.field("damping", damping, fw::kPerAxis, "N s/m", "viscous damping").required().non_negative();
     v.field("stiffness", stiffness, fw::kPerAxis, "N/m", "spring to the origin")
         .required()
         .non_negative();
-    v.field("initial_position", initial_position, fw::kPerAxis, "m", "at rest at t = 0")
-        .required();
+    v.field("initial_position", initial_position, fw::kPerAxis, "m", "at rest at t = 0").required();
     v.field("initial_command", initial_command, fw::kPerAxis, "N",
             "force in force before the first command arrives (default: the controller's "
             "initial command in the six-section form, else 0)");

@@ -153,8 +153,7 @@ class AdaptiveMpcComponent : public fw::Component {
     s.signal("active", "", "1 once both devices echo a command and the core runs", &active_,
              SignalFormat::kFlag);
     axis_signals(s, "f_cs", "N", "command to the slave", f_cs_.data(), out, SignalLimit::kCommand);
-    axis_signals(s, "f_cm", "N", "command to the master", f_cm_.data(), out,
-                 SignalLimit::kCommand);
+    axis_signals(s, "f_cm", "N", "command to the master", f_cm_.data(), out, SignalLimit::kCommand);
     s.signal("d", "s", "measured round trip t - m", &tm_.d);
     s.signal("m", "s", "m_k used by the controller", &tm_.m);
     s.signal("q", "s", "q(t_k): the end of the prediction horizon", &tm_.q);

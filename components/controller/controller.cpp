@@ -258,8 +258,7 @@ void Controller::advance_tools(const DeviceSample& ms, const DeviceSample& ss, d
   }
 }
 
-void Controller::telemetry(const model::ControllerStep& s, std::size_t axis,
-                           const model::Vec6& X) {
+void Controller::telemetry(const model::ControllerStep& s, std::size_t axis, const model::Vec6& X) {
   AxisTelemetry& a = axes_[axis]->tm;
   a.X = X;
   a.xhat = s.xhat;

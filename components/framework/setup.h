@@ -57,8 +57,8 @@ class Setup {
   std::size_t axes() const { return axes_; }
   void single_axis_only() const {
     if (axes_ != 1) {
-      throw std::invalid_argument("handles one axis only (the deployment has axes: " +
-                                  std::to_string(axes_) + ")");
+      throw std::invalid_argument(
+          "handles one axis only (the deployment has axes: " + std::to_string(axes_) + ")");
     }
   }
   spdlog::logger& log() const { return *log_; }

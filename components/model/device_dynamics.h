@@ -109,7 +109,8 @@ struct SlaveWallDynamics {
       const Wall& wall = walls->wall[w];
       const double p = wall.normal[0] * s.x - wall.offset;
       if (p <= 0.0) continue;
-      fe += wall.normal[0] * std::max(0.0, wall.stiffness * p + wall.damping * (wall.normal[0] * s.v));
+      fe += wall.normal[0] *
+            std::max(0.0, wall.stiffness * p + wall.damping * (wall.normal[0] * s.v));
     }
     const Impedance& z = slave[0];
     return (f_cs - fe - z.damping * s.v - z.stiffness * s.x) / z.mass;
@@ -141,9 +142,11 @@ void rk4_step_axes(AxisState* s, std::size_t n, double t, double h, const Accel&
   AxesState s2{}, s3{}, s4{};
   AxisValues k1v{}, k2v{}, k3v{}, k4v{};  // zeroed: accel fills only the first n
   accel(t, s, k1v.data());
-  for (std::size_t i = 0; i < n; ++i) s2[i] = {s[i].x + 0.5 * h * s[i].v, s[i].v + 0.5 * h * k1v[i]};
+  for (std::size_t i = 0; i < n; ++i)
+    s2[i] = {s[i].x + 0.5 * h * s[i].v, s[i].v + 0.5 * h * k1v[i]};
   accel(t + 0.5 * h, s2.data(), k2v.data());
-  for (std::size_t i = 0; i < n; ++i) s3[i] = {s[i].x + 0.5 * h * s2[i].v, s[i].v + 0.5 * h * k2v[i]};
+  for (std::size_t i = 0; i < n; ++i)
+    s3[i] = {s[i].x + 0.5 * h * s2[i].v, s[i].v + 0.5 * h * k2v[i]};
   accel(t + 0.5 * h, s3.data(), k3v.data());
   for (std::size_t i = 0; i < n; ++i) s4[i] = {s[i].x + h * s3[i].v, s[i].v + h * k3v[i]};
   accel(t + h, s4.data(), k4v.data());

@@ -53,8 +53,8 @@ void OperatorParams::validate(std::size_t axes) const {
   require_non_negative(repeat_s, "repeat_s");
   for (std::size_t i = 0; i < axes; ++i) {
     require(!intent[i].empty(), intent_key(i), "none",
-            "is required: axis " + std::to_string(i) + " needs its knots (axes: " +
-                std::to_string(axes) + ")");
+            "is required: axis " + std::to_string(i) +
+                " needs its knots (axes: " + std::to_string(axes) + ")");
     validate_knots(intent[i], intent_key(i), repeat_s);
   }
   for (std::size_t i = axes; i < kMaxAxes; ++i) {
@@ -65,8 +65,7 @@ void OperatorParams::validate(std::size_t axes) const {
   }
 }
 
-Operator::Operator(const OperatorParams& params, std::size_t axes)
-    : params_(params), axes_(axes) {
+Operator::Operator(const OperatorParams& params, std::size_t axes) : params_(params), axes_(axes) {
   params_.validate(axes);
   for (std::size_t i = 0; i < axes; ++i) {
     profiles_.emplace_back(params.intent[i]);

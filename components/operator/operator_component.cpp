@@ -35,8 +35,7 @@ class OperatorComponent final : public fw::Component {
 }  // namespace
 
 void OperatorParams::visit(fw::Visit& v) {
-  fw::axis_impedance(v, "arm", arm_axes, "the arm's passive impedance (eq 2), per axis")
-      .required();
+  fw::axis_impedance(v, "arm", arm_axes, "the arm's passive impedance (eq 2), per axis").required();
   for (std::size_t i = 0; i < kMaxAxes; ++i) {
     std::vector<std::array<double, 2>> knots;
     for (const model::Knot& k : intent[i]) knots.push_back({k.t, k.value});

@@ -197,8 +197,8 @@ TEST_F(PaperRun, TheControllerReplaysItsRecordedInputsToTheSameCommandsAndEstima
     const ControllerOutput out = ctl.step(std::lround(c[0][i]), in);
     ++stepped;
     if (c[1][i] < 0.5) {  // in safe mode the component sends no force
-      worst_u = std::max(
-          {worst_u, std::abs(out.command.f_cs[0] - c[5][i]), std::abs(out.command.f_cm[0] - c[6][i])});
+      worst_u = std::max({worst_u, std::abs(out.command.f_cs[0] - c[5][i]),
+                          std::abs(out.command.f_cm[0] - c[6][i])});
     }
     for (int j = 0; j < 7; ++j) {
       worst_theta = std::max(worst_theta, std::abs(out.telemetry.theta(j) - c[7 + j][i]));

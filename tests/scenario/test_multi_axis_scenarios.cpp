@@ -18,7 +18,7 @@ struct Simulated {
 };
 
 Simulated simulate(const std::string& file, const std::vector<std::string>& columns,
-             const std::vector<std::string>& sets = {}) {
+                   const std::vector<std::string>& sets = {}) {
   const runtime::Deployment d = runtime::load_deployment(test::source_path(file), sets);
   runtime::LockstepExecutor exec(d);
   Simulated r;
@@ -37,7 +37,8 @@ const runtime::SimResult& paper() {
 TEST(ThreeAxisBox, ItsFirstAxisIsThePapersRunBitForBit) {
   // Axis 0 has the paper's intent, plant and wall (the box's x face at 0): decoupled axes and
   // one shared delay model leave it exactly the paper's, whatever the other axes do.
-  const std::vector<std::string> paper_cols = {"x_m", "x_s", "f_h", "f_e", "f_cm", "f_cs", "theta5"};
+  const std::vector<std::string> paper_cols = {"x_m",  "x_s",  "f_h",   "f_e",
+                                               "f_cm", "f_cs", "theta5"};
   std::vector<std::string> box_cols;
   for (const std::string& c : paper_cols) box_cols.push_back(c + ".0");
   const Simulated one = simulate("deployment/paper.yaml", paper_cols);

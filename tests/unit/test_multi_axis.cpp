@@ -39,7 +39,8 @@ TEST(MultiAxisRk4, DecoupledAxesStepExactlyAsOneAxisEach) {
   const double h = 1e-4;
   for (int step = 0; step < 2000; ++step, t += h) {
     model::rk4_step_axes(s.data(), n, t, h, [&](double tt, const AxisState* x, double* a) {
-      for (std::size_t i = 0; i < n; ++i) a[i] = std::sin(tt * (1.0 + i)) - k[i] * x[i].x - b[i] * x[i].v;
+      for (std::size_t i = 0; i < n; ++i)
+        a[i] = std::sin(tt * (1.0 + i)) - k[i] * x[i].x - b[i] * x[i].v;
     });
     for (std::size_t i = 0; i < n; ++i) {
       alone[i] = model::rk4_step(alone[i], t, h, [&](double tt, const AxisState& x) {

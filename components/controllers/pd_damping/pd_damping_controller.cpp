@@ -20,7 +20,7 @@ class PdDampingController final : public fw::Component {
                                       "the other side's device, as the network delivers it")),
         command_(s.output<CommandSample>("command", "this side's force, numbered by the tick")) {
     s.single_axis_only();  // one axis: its law is written for one
-    s.phase(0.5);  // after this side's device sampled (phase 0), read within the tick
+    s.phase(0.5);          // after this side's device sampled (phase 0), read within the tick
     s.signal("force", "N", "the command to this side's device", &out_.force,
              fw::SignalFormat::kReal, fw::SignalLimit::kCommand);
     s.signal("error", "m", "own position minus the other's delayed position", &out_.error);

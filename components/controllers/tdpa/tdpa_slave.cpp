@@ -40,8 +40,8 @@ class TdpaSlave final : public fw::Component {
     const double remote_in = in ? in->energy : 0.0;
     double f = 0.0;
     if (s && in && !tick.safe) {
-      f = std::clamp(p_.kp * (in->position - s->x[0]) + p_.kd * (in->velocity - s->v[0]), -p_.max_force_n,
-                     p_.max_force_n);
+      f = std::clamp(p_.kp * (in->position - s->x[0]) + p_.kd * (in->velocity - s->v[0]),
+                     -p_.max_force_n, p_.max_force_n);
     }
     const auto r = po_.step(f, s ? s->v[0] : 0.0, remote_in, dt_, p_.passivity_control);
     f_cs_ = r.force;

@@ -5,9 +5,9 @@
 
 #include "common/device_params.h"
 #include "common/param_error.h"
-#include "framework/impedance.h"
 #include "controller/adaptive_mpc_params.h"
 #include "environment/environment.h"
+#include "framework/impedance.h"
 #include "model/raised_cosine.h"
 #include "operator/operator.h"
 #include "relay/relay_params.h"
@@ -218,8 +218,8 @@ void set_recording(Deployment& d, const AdaptiveMpcParams& c) {
   }
   col("tau1", "relay.command_to_slave.delay");
   col("tau2", "relay.slave_to_controller.delay");
-  for (const char* s : {"theta1", "theta2", "theta3", "theta4", "theta5", "theta6", "theta7", "y1",
-                        "y2"}) {
+  for (const char* s :
+       {"theta1", "theta2", "theta3", "theta4", "theta5", "theta6", "theta7", "y1", "y2"}) {
     axis_col(s, std::string("controller.") + s);
   }
   for (const char* s : {"active", "sample_stamp"}) col(s, std::string("controller.") + s);

@@ -65,8 +65,7 @@ Graph::Graph(const Deployment& d, const std::string& keep) : d_(d) {
 void Graph::build_node(const InstanceSpec& spec, GraphNode& node) {
   node.kind = fw::Registry::instance().find(spec.kind);
   if (!node.kind) fail_at(d_, spec.line, spec.key + ".kind", "unknown kind '" + spec.kind + "'");
-  node.setup =
-      std::make_unique<fw::Setup>(spec.name, d_.period_s, logger_for(spec.name), d_.axes);
+  node.setup = std::make_unique<fw::Setup>(spec.name, d_.period_s, logger_for(spec.name), d_.axes);
   try {
     node.component = node.kind->create(*node.params, *node.setup);
   } catch (const ParamError& e) {

@@ -15,8 +15,8 @@ MetricsAccumulator::MetricsAccumulator(const RecordingLayout& layout, const Depl
   if (d.axes == 1) return;
   for (std::size_t i = 0; i < d.axes; ++i) {
     const std::string n = "." + std::to_string(i);
-    const AxisColumns c{layout.index("x_m" + n), layout.index("x_s" + n),
-                        layout.index("f_h" + n), layout.index("f_e" + n)};
+    const AxisColumns c{layout.index("x_m" + n), layout.index("x_s" + n), layout.index("f_h" + n),
+                        layout.index("f_e" + n)};
     if (c.xm == kNone || c.xs == kNone || c.fh == kNone || c.fe == kNone) {
       axis_columns_.clear();  // a graph that does not record every axis: no per-axis metrics
       return;

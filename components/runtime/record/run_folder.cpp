@@ -78,8 +78,10 @@ void add_axis_metrics(nlohmann::ordered_json& mt, const TrackingMetrics& m) {
     return l;
   };
   mt["axes"] = m.axes.size();
-  mt["rms_xm_minus_xs_m_axes"] = list([](const AxisMetrics& a) { return rms_or_null(a.xm_minus_xs); });
-  mt["max_xm_minus_xs_m_axes"] = list([](const AxisMetrics& a) { return max_or_null(a.xm_minus_xs); });
+  mt["rms_xm_minus_xs_m_axes"] =
+      list([](const AxisMetrics& a) { return rms_or_null(a.xm_minus_xs); });
+  mt["max_xm_minus_xs_m_axes"] =
+      list([](const AxisMetrics& a) { return max_or_null(a.xm_minus_xs); });
   mt["rms_fh_minus_fe_contact_n_axes"] =
       list([](const AxisMetrics& a) { return rms_or_null(a.fh_minus_fe); });
   mt["rms_fh_minus_fe_steady_n_axes"] =

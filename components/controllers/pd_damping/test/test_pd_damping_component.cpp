@@ -98,7 +98,7 @@ TEST(PdDampingComponent, SpringsToTheNewestRemotePositionNotTheLastToArrive) {
   h.give("local", device(0.0, 0.0, 0.0, 0.010), 0.0);
   h.give("remote", device(0.01, 0.0, 0.0, 0.010), 0.0);
   h.give("remote", device(0.05, 0.0, 0.0, 0.009), 0.0);  // older, arrives later
-  EXPECT_DOUBLE_EQ(h.step(10).f_cm[0], 2.0);                // 200 * 0.01
+  EXPECT_DOUBLE_EQ(h.step(10).f_cm[0], 2.0);             // 200 * 0.01
 }
 
 }  // namespace

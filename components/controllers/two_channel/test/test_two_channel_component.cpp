@@ -95,7 +95,7 @@ TEST(PositionForceComponent, UsesTheNewestSampleNotTheLastToArrive) {
   h.give("slave", device(0.0, 0.0, 0.0, 0.010), 0.0);
   h.give("master", device(0.01, 0.0, 0.0, 0.010), 0.0);
   h.give("master", device(0.05, 0.0, 0.0, 0.009), 0.0);  // older stamp, arrives later
-  EXPECT_DOUBLE_EQ(h.step(10).f_cs[0], 2.0);                // 200 * 0.01
+  EXPECT_DOUBLE_EQ(h.step(10).f_cs[0], 2.0);             // 200 * 0.01
 }
 
 }  // namespace
