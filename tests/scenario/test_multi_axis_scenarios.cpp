@@ -40,6 +40,7 @@ TEST(ThreeAxisBox, ItsFirstAxisIsThePapersRunBitForBit) {
   const std::vector<std::string> paper_cols = {"x_m",  "x_s",  "f_h",   "f_e",
                                                "f_cm", "f_cs", "theta5"};
   std::vector<std::string> box_cols;
+  box_cols.reserve(paper_cols.size());
   for (const std::string& c : paper_cols) box_cols.push_back(c + ".0");
   const Simulated one = simulate("deployment/paper.yaml", paper_cols);
   const Simulated box = simulate("deployment/three-axis-box.yaml", box_cols);

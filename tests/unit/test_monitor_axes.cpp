@@ -157,10 +157,12 @@ TEST_F(ReplayAxes, TheFramesCarryEachAxisOwnValues) {
     ASSERT_TRUE(f["streams"][stream].contains(column)) << stream << "." << column;
     const auto& v = f["streams"][stream][column];
     ASSERT_EQ(v.size(), 6u) << column;
-    for (int row = 0; row < 3; ++row) {
-      EXPECT_FLOAT_EQ(v[2 * row].get<float>(), static_cast<float>(value(recorded, row)))
+    for (std::size_t row = 0; row < 3; ++row) {
+      EXPECT_FLOAT_EQ(v[2 * row].get<float>(),
+                      static_cast<float>(value(recorded, static_cast<int>(row))))
           << stream << "." << column << " row " << row;
-      EXPECT_FLOAT_EQ(v[2 * row + 1].get<float>(), static_cast<float>(value(recorded, row)));
+      EXPECT_FLOAT_EQ(v[2 * row + 1].get<float>(),
+                      static_cast<float>(value(recorded, static_cast<int>(row))));
     }
   };
   for (const char* axis : {".0", ".1", ".2"}) {
