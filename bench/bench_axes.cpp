@@ -22,6 +22,7 @@
 
 namespace {
 
+using tether::axis_alone;
 using tether::Controller;
 using tether::ControllerInputs;
 using tether::ControllerParams;
@@ -60,17 +61,6 @@ const Capture& captured(long axes) {
   static std::unique_ptr<Capture> c[7];
   if (!c[axes]) c[axes] = std::make_unique<Capture>(capture(axes));
   return *c[axes];
-}
-
-DeviceSample axis_alone(const DeviceSample& s, std::size_t i) {
-  DeviceSample one = s;
-  one.x = {};
-  one.v = {};
-  one.force = {};
-  one.x[0] = s.x[i];
-  one.v[0] = s.v[i];
-  one.force[0] = s.force[i];
-  return one;
 }
 
 // Each tick's step time [ns] over the whole capture, appended to `out`: the N-axis

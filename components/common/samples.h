@@ -64,6 +64,19 @@ struct DeviceSample {
   double command_applied_at = 0.0;  // device clock
 };
 
+// Axis i of a sample as a one-axis sample (the echo kept): what a single-axis component would
+// have been given on that axis. For comparing an N-axis component with single-axis ones.
+inline DeviceSample axis_alone(const DeviceSample& s, std::size_t i) {
+  DeviceSample one = s;
+  one.x = {};
+  one.v = {};
+  one.force = {};
+  one.x[0] = s.x[i];
+  one.v[0] = s.v[i];
+  one.force[0] = s.force[i];
+  return one;
+}
+
 }  // namespace tether
 
 // The port types, by the IDL type each travels as, and the key that orders their samples.

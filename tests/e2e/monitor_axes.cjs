@@ -27,18 +27,7 @@ const EXPECTED = {
 };
 
 // The least and the greatest value of a column of recording.csv.
-function extremes(dir, name) {
-  const lines = fs.readFileSync(path.join(dir, 'recording.csv'), 'utf8').trim().split('\n');
-  const i = lines[0].split(',').indexOf(name);
-  if (i < 0) throw new Error(`recording.csv has no column ${name}`);
-  let lo = Infinity, hi = -Infinity;
-  for (const l of lines.slice(1)) {
-    const v = Number(l.split(',')[i]);
-    lo = Math.min(lo, v);
-    hi = Math.max(hi, v);
-  }
-  return [lo, hi];
-}
+const extremes = t.recordingExtremes;
 
 async function main() {
   fs.mkdirSync(ART, { recursive: true });

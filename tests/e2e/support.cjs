@@ -130,3 +130,20 @@ async function streamAgainstRange(page) {
   });
 }
 module.exports.streamAgainstRange = streamAgainstRange;
+
+// [min, max] of a column of a run folder's recording.csv (what a chart's line must span).
+function recordingExtremes(dir, name) {
+  const fs = require('fs');
+  const path = require('path');
+  const lines = fs.readFileSync(path.join(dir, 'recording.csv'), 'utf8').trim().split('\n');
+  const i = lines[0].split(',').indexOf(name);
+  if (i < 0) throw new Error(`recording.csv has no column ${name}`);
+  let lo = Infinity, hi = -Infinity;
+  for (const l of lines.slice(1)) {
+    const v = Number(l.split(',')[i]);
+    lo = Math.min(lo, v);
+    hi = Math.max(hi, v);
+  }
+  return [lo, hi];
+}
+module.exports.recordingExtremes = recordingExtremes;

@@ -195,17 +195,6 @@ void plant_at(double t, std::size_t axes, DeviceSample& master, DeviceSample& sl
   master.command_applied_at = slave.command_applied_at = t - 0.03;
 }
 
-DeviceSample axis_alone(const DeviceSample& s, std::size_t i) {
-  DeviceSample one = s;
-  one.x = {};
-  one.v = {};
-  one.force = {};
-  one.x[0] = s.x[i];
-  one.v[0] = s.v[i];
-  one.force[0] = s.force[i];
-  return one;
-}
-
 // The paper's profile (period clock, known delay) and the robust one (sample clock, schedule,
 // measured delay): the two ways the tool and the round trip are stepped.
 class MultiAxisController : public ::testing::TestWithParam<const char*> {};
