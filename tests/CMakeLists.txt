@@ -184,6 +184,10 @@ add_test(NAME soak.ci COMMAND sh -c
 # Labelled `soak`, so `ctest -L soak` runs just these two (and `-LE soak` all but them).
 set_tests_properties(soak.ci PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_SETUP soak_ci
                      LABELS soak)
+# The same on three axes: the verdict from the tables' per-axis columns (about 35 s).
+add_test(NAME soak.three_axes COMMAND sh -c
+  "rm -rf '${CMAKE_BINARY_DIR}/soak-three-axes' && exec '$<TARGET_FILE:tether>' soak '${PROJECT_SOURCE_DIR}/tests/soak/three-axes.yaml' --quiet --out '${CMAKE_BINARY_DIR}/soak-three-axes'")
+set_tests_properties(soak.three_axes PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS soak)
 add_executable(tether-soak-tests soak/test_soak_check.cpp)
 target_link_libraries(tether-soak-tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(tether-soak-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

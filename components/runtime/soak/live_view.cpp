@@ -1,6 +1,7 @@
 #include "runtime/soak/live_view.h"
 
 #include <cmath>
+#include <vector>
 
 #include "runtime/dds/participant_app.h"
 #include "runtime/dds/security_access.h"
@@ -12,25 +13,33 @@ namespace {
 
 using SignalReader = dds::Reader<tether_msgs::SignalFrame, tether_msgs::SignalFramePubSubType>;
 
-// Where a recording column's signal is published: its instance's signal topic, and the index.
+// Where a recording column's signals are published: its instance's signal topic, and the
+// index of each axis' value in the frame (one column per axis, x_m.0 ..., with more than one).
 struct SignalTap {
   std::unique_ptr<SignalReader> reader;
-  std::size_t index = 0;
+  std::vector<std::size_t> index;
   bool has() const {
-    return reader && reader->has_data() && reader->latest().values().size() > index;
+    return reader && reader->has_data() && !index.empty() &&
+           reader->latest().values().size() > index.back();
   }
-  double value() const { return reader->latest().values()[index]; }
+  double value(std::size_t axis) const { return reader->latest().values()[index[axis]]; }
 };
 
 SignalTap tap(dds::DdsContext& ctx, const runtime::Deployment& d, const runtime::Graph& g,
               const runtime::RecordingLayout& layout, const std::string& column) {
   SignalTap t;
-  const std::size_t c = layout.index(column);
-  if (c == runtime::RecordingLayout::kNone) return t;
-  const runtime::Column& col = layout.columns()[c];
-  if (col.source != runtime::Column::Source::kSignal) return t;
-  t.index = col.signal;
-  t.reader = std::make_unique<SignalReader>(ctx, dds::signals_topic(*g.nodes()[col.node].spec),
+  const runtime::Column* first = nullptr;
+  for (std::size_t i = 0; i < d.axes; ++i) {
+    const std::string name = d.axes == 1 ? column : column + "." + std::to_string(i);
+    const std::size_t c = layout.index(name);
+    if (c == runtime::RecordingLayout::kNone) return t;
+    const runtime::Column& col = layout.columns()[c];
+    if (col.source != runtime::Column::Source::kSignal) return t;
+    if (first && col.node != first->node) return t;
+    if (!first) first = &col;
+    t.index.push_back(col.signal);
+  }
+  t.reader = std::make_unique<SignalReader>(ctx, dds::signals_topic(*g.nodes()[first->node].spec),
                                             d.dds.periodic_profile);
   return t;
 }
@@ -84,7 +93,17 @@ LiveFigures LiveView::poll() {
     if (s.safe) f.safe += (f.safe.empty() ? "" : ",") + name;
   }
   if (m.master.has() && m.slave.has()) {
-    f.xm_minus_xs_m = std::abs(m.master.value() - m.slave.value());
+    const std::size_t n = m.master.index.size();
+    if (n == 1) {
+      f.xm_minus_xs_m = std::abs(m.master.value(0) - m.slave.value(0));
+    } else {  // ‖x_m − x_s‖ over the axes
+      double sq = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double e = m.master.value(i) - m.slave.value(i);
+        sq += e * e;
+      }
+      f.xm_minus_xs_m = std::sqrt(sq);
+    }
   }
   return f;
 }

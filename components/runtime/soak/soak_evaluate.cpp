@@ -218,17 +218,40 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   const auto n = static_cast<std::size_t>(std::llround(spec.duration_s / period)) + 1;
   r.ticks = n;
 
-  const PerTick ctl = per_tick(
-      r.run_dir + "/controller.csv",
-      {"safe", "f_cs", "f_cm", "d", "delay_model_error", "active", "age_master_ms", "age_slave_ms"},
-      n);
-  const PerTick mas =
-      per_tick(r.run_dir + "/master.csv", {"safe", "command_seq", "age_command_ms", "x"}, n);
-  const PerTick sla =
-      per_tick(r.run_dir + "/slave.csv", {"safe", "command_seq", "age_command_ms", "x"}, n);
+  // More axes than one: the tables have a column per axis (x.0, f_cs.0, ...), after these.
+  const auto axes = static_cast<std::size_t>(
+      std::isfinite(get("metrics.axes")) ? std::max(1.0, get("metrics.axes")) : 1.0);
+  const auto per_axis = [axes](std::vector<std::string> cols, const std::string& name) {
+    for (std::size_t i = 0; i < axes; ++i) {
+      cols.push_back(axes == 1 ? name : name + "." + std::to_string(i));
+    }
+    return cols;
+  };
+  const PerTick ctl = per_tick(r.run_dir + "/controller.csv",
+                               per_axis(per_axis({"safe", "d", "delay_model_error", "active",
+                                                  "age_master_ms", "age_slave_ms"},
+                                                 "f_cs"),
+                                        "f_cm"),
+                               n);
+  const PerTick mas = per_tick(r.run_dir + "/master.csv",
+                               per_axis({"safe", "command_seq", "age_command_ms"}, "x"), n);
+  const PerTick sla = per_tick(r.run_dir + "/slave.csv",
+                               per_axis({"safe", "command_seq", "age_command_ms"}, "x"), n);
+  // The controller's columns by what they are: safe, d, delay_model_error, active, the two
+  // ages, then f_cs and f_cm per axis; the devices': safe, command_seq, age, then x per axis.
+  enum { kSafe = 0, kD = 1, kDme = 2, kActive = 3, kAgeMaster = 4, kAgeSlave = 5, kForces = 6 };
+  const auto tracking = [&](std::size_t k) {
+    if (axes == 1) return std::abs(mas.cols[3][k] - sla.cols[3][k]);
+    double sq = 0.0;  // ‖x_m − x_s‖ over the axes
+    for (std::size_t i = 0; i < axes; ++i) {
+      const double e = mas.cols[3 + i][k] - sla.cols[3 + i][k];
+      sq += e * e;
+    }
+    return std::sqrt(sq);
+  };
   const PerTick rel = per_tick(r.run_dir + "/relay.csv", {"t"}, n);
   const RelayCounters counters = relay_counters(r.run_dir + "/relay.csv", n);
-  const PerTick opr = per_tick(r.run_dir + "/operator.csv", {"fh_star"}, n);
+  const PerTick opr = per_tick(r.run_dir + "/operator.csv", per_axis({}, "fh_star"), n);
 
   // A run that stopped early (it diverged): what comes after its last tick was never run.
   const std::size_t ran = std::max({ctl.end, mas.end, sla.end});
@@ -237,16 +260,17 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   std::vector<double> worst_age(n, kNaN), track(n, kNaN), rtt(n, kNaN), dme(n, kNaN);
   for (std::size_t k = 0; k < ran; ++k) {
     const bool down = ctl.down(k) || mas.down(k) || sla.down(k) || rel.down(k) || opr.down(k);
-    unsafe[k] = down || ctl.cols[0][k] > 0.5 || mas.cols[0][k] > 0.5 || sla.cols[0][k] > 0.5;
+    unsafe[k] = down || ctl.cols[kSafe][k] > 0.5 || mas.cols[0][k] > 0.5 || sla.cols[0][k] > 0.5;
     double a = kNaN;
-    for (double x : {ctl.cols[6][k], ctl.cols[7][k], mas.cols[2][k], sla.cols[2][k]}) {
+    for (double x :
+         {ctl.cols[kAgeMaster][k], ctl.cols[kAgeSlave][k], mas.cols[2][k], sla.cols[2][k]}) {
       if (std::isfinite(x) && !(a >= x)) a = x;
     }
     worst_age[k] = a;
-    if (mas.present[k] && sla.present[k]) track[k] = std::abs(mas.cols[3][k] - sla.cols[3][k]);
-    if (ctl.cols[5][k] > 0.5) {
-      rtt[k] = ctl.cols[3][k] * 1e3;
-      dme[k] = std::abs(ctl.cols[4][k]) * 1e3;
+    if (mas.present[k] && sla.present[k]) track[k] = tracking(k);
+    if (ctl.cols[kActive][k] > 0.5) {
+      rtt[k] = ctl.cols[kD][k] * 1e3;
+      dme[k] = std::abs(ctl.cols[kDme][k]) * 1e3;
     }
   }
   // The final tick: the devices have finished half a period before the controller.
@@ -262,7 +286,7 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   // Ticks at the start before every stream is fresh (the first round trip) are not a fault.
   std::vector<char> in_fault(n, 0);
   std::size_t settle = 0;
-  while (settle < n && (unsafe[settle] || !(ctl.cols[5][settle] > 0.5))) ++settle;
+  while (settle < n && (unsafe[settle] || !(ctl.cols[kActive][settle] > 0.5))) ++settle;
   for (std::size_t k = 0; k < settle; ++k) in_fault[k] = 1;
   r.faults = fault_outcomes(spec, fired, safe_episodes(unsafe, period), counters, ran, in_fault);
 
@@ -303,8 +327,11 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
                                  : "never diverged"});
     std::size_t nan = 0, out_of_order = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      if (ctl.present[k] && !(std::isfinite(ctl.cols[1][k]) && std::isfinite(ctl.cols[2][k])))
-        ++nan;
+      bool finite = true;
+      for (std::size_t c = kForces; c < ctl.cols.size(); ++c) {
+        finite = finite && std::isfinite(ctl.cols[c][k]);
+      }
+      if (ctl.present[k] && !finite) ++nan;
       for (const PerTick* dev : {&mas, &sla}) {
         if (k > 0 && dev->present[k] && dev->present[k - 1] &&
             dev->cols[1][k] < dev->cols[1][k - 1])
