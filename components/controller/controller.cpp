@@ -31,27 +31,31 @@ model::ControllerCoreConfig ControllerParams::core_config(std::size_t axis) cons
   return c;
 }
 
+void ControllerParams::validate_frame() const {
+  if (contact_normal.empty()) return;
+  require(axes > 1, "contact_normal", contact_normal.size(), "needs more than one axis");
+  require(contact_normal.size() == axes, "contact_normal", contact_normal.size(),
+          "needs one entry per axis (axes: " + std::to_string(axes) + ")");
+  double sq = 0.0;
+  for (double c : contact_normal) sq += c * c;
+  require(sq > 0.0 && std::isfinite(sq), "contact_normal", sq, "must be a non-zero vector");
+  // A rotated frame decouples the wall only if the devices look the same along every axis.
+  for (std::size_t i = 1; i < axes; ++i) {
+    const auto same = [](const model::Impedance& a, const model::Impedance& b) {
+      return a.mass == b.mass && a.damping == b.damping && a.stiffness == b.stiffness;
+    };
+    if (!same(master_axis[i], master_axis[0]) || !same(slave_axis[i], slave_axis[0])) {
+      throw ParamError("contact_normal", "needs the same device model on every axis (axis " +
+                                             std::to_string(i) +
+                                             " differs): in a rotated frame they would couple");
+    }
+  }
+}
+
 void ControllerParams::validate() const {
   require(axes >= 1 && axes <= kMaxAxes, "axes", axes,
           "must be in [1, " + std::to_string(kMaxAxes) + "]");
-  if (!contact_normal.empty()) {
-    require(axes > 1, "contact_normal", contact_normal.size(), "needs more than one axis");
-    require(contact_normal.size() == axes, "contact_normal", contact_normal.size(),
-            "needs one entry per axis (axes: " + std::to_string(axes) + ")");
-    double sq = 0.0;
-    for (double c : contact_normal) sq += c * c;
-    require(sq > 0.0 && std::isfinite(sq), "contact_normal", sq, "must be a non-zero vector");
-    // A rotated frame decouples the wall only if the devices look the same along every axis.
-    for (std::size_t i = 1; i < axes; ++i) {
-      const auto same = [](const model::Impedance& a, const model::Impedance& b) {
-        return a.mass == b.mass && a.damping == b.damping && a.stiffness == b.stiffness;
-      };
-      require(same(master_axis[i], master_axis[0]) && same(slave_axis[i], slave_axis[0]),
-              "contact_normal", "given",
-              "needs the same device model on every axis (axis " + std::to_string(i) +
-                  " differs): in a rotated frame different axes would couple");
-    }
-  }
+  validate_frame();
   if (axes > 1) {
     for (std::size_t i = 0; i < axes; ++i) for_axis(i).validate();
     return;

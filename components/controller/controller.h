@@ -52,7 +52,8 @@ struct ControllerParams {
   // Empty: each core runs on a device axis. Else a unit normal (one entry per axis): the cores
   // run in an orthonormal frame whose first axis is it, so a wall along it meets one core.
   std::vector<double> contact_normal;
-  void validate() const;                                                // throws ParamError
+  void validate() const;        // throws ParamError
+  void validate_frame() const;  // contact_normal's part of it
   model::ControllerCoreConfig core_config(std::size_t axis = 0) const;  // for the math layer
   ControllerParams for_axis(std::size_t axis) const;  // a single-axis copy with axis i's plant
   const model::Vec2& u_init_of(std::size_t axis) const { return axis ? u_init_axis[axis] : u_init; }
