@@ -1,5 +1,4 @@
-// Signals of a quantity that has a value per axis: `name` on one axis (the columns the
-// single-axis deployments have always had), `name.0`, `name.1`, ... on more.
+// Signals of a quantity that has a value per axis, named by fw::axis_name.
 #pragma once
 
 #include <string>
@@ -8,9 +7,7 @@
 
 namespace tether {
 
-inline std::string axis_name(const std::string& name, std::size_t axis, std::size_t axes) {
-  return axes == 1 ? name : name + "." + std::to_string(axis);
-}
+using fw::axis_name;
 
 inline void axis_signals(fw::Setup& s, const std::string& name, const std::string& unit,
                          const std::string& doc, const double* values,

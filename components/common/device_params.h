@@ -90,7 +90,7 @@ struct DeviceParams {
  private:
   static AxisValues values(const std::vector<double>& v) {
     AxisValues out{};
-    for (std::size_t i = 0; i < kMaxAxes; ++i) out[i] = i < v.size() ? fw::per_axis(v, i) : v[0];
+    for (std::size_t i = 0; i < kMaxAxes; ++i) out[i] = i < v.size() ? v[i] : v[0];
     return out;
   }
 };

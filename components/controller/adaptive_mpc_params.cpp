@@ -134,12 +134,8 @@ ControllerParams AdaptiveMpcParams::controller(double period_s, std::size_t axes
   ControllerParams c;
   c.period_s = period_s;
   c.axes = axes;
-  require_per_axis(master_model.mass, axes, "master_model.mass");
-  require_per_axis(master_model.damping, axes, "master_model.damping");
-  require_per_axis(master_model.stiffness, axes, "master_model.stiffness");
-  require_per_axis(slave_model.mass, axes, "slave_model.mass");
-  require_per_axis(slave_model.damping, axes, "slave_model.damping");
-  require_per_axis(slave_model.stiffness, axes, "slave_model.stiffness");
+  master_model.require_axes(axes, "master_model");
+  slave_model.require_axes(axes, "slave_model");
   const std::size_t pairs = initial_command.size() / 2;
   require(pairs == 1 || pairs == axes, "initial_command", initial_command.size(),
           "needs [f_cs, f_cm] or a pair per axis (axes: " + std::to_string(axes) + ")");
@@ -180,11 +176,8 @@ void AdaptiveMpcParams::validate() const {
   }
   // The axis count is the deployment's, checked when the component is built; here the lists
   // only need to agree with one another.
-  std::size_t axes = std::max(initial_command.size() / 2, contact_normal.size());
-  for (const auto* l : {&master_model.mass, &master_model.damping, &master_model.stiffness,
-                        &slave_model.mass, &slave_model.damping, &slave_model.stiffness}) {
-    axes = std::max(axes, l->size());
-  }
+  const std::size_t axes = std::max({initial_command.size() / 2, contact_normal.size(),
+                                     master_model.longest(), slave_model.longest()});
   controller(1e-3, std::min(axes, kMaxAxes)).validate();
 }
 

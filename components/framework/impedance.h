@@ -2,6 +2,10 @@
 // devices, the operator's arm and the controller's tool share.
 #pragma once
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "framework/params.h"
 #include "model/teleop_model.h"
 
@@ -31,9 +35,13 @@ struct AxisImpedance {
   model::Impedance axis(std::size_t i) const {
     return {per_axis(mass, i), per_axis(damping, i), per_axis(stiffness, i)};
   }
-  bool fits(std::size_t axes) const {
-    return per_axis_fits(mass, axes) && per_axis_fits(damping, axes) &&
-           per_axis_fits(stiffness, axes);
+  // The axes its lists give (their longest), and a ParamError naming `key.mass` (...) unless
+  // each has one value or `axes`.
+  std::size_t longest() const { return std::max({mass.size(), damping.size(), stiffness.size()}); }
+  void require_axes(std::size_t axes, const std::string& key) const {
+    require_per_axis(mass, axes, key + ".mass");
+    require_per_axis(damping, axes, key + ".damping");
+    require_per_axis(stiffness, axes, key + ".stiffness");
   }
 };
 

@@ -134,15 +134,12 @@ class ParamVisitor {
 
 // The size of a per-axis field: one number (the same on every axis) or a list of one per
 // axis. The axis count is the deployment's (Setup::axes()); a component checks the length
-// against it when it is built (per_axis_fits), since parameters are read before it.
+// against it when it is built (require_per_axis), since parameters are read before it.
 inline constexpr std::size_t kPerAxis = static_cast<std::size_t>(-1);
 
 // Axis i of a per-axis field: its only value, or its i-th.
 inline double per_axis(const std::vector<double>& v, std::size_t i) {
   return v.size() == 1 ? v[0] : v[i];
-}
-inline bool per_axis_fits(const std::vector<double>& v, std::size_t axes) {
-  return v.size() == 1 || v.size() == axes;
 }
 
 // What a Params struct's visit() calls: the visitor plus typed conveniences.

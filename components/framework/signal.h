@@ -7,6 +7,12 @@
 
 namespace tether::fw {
 
+// The name of a per-axis signal or column: `name` on one axis (what single-axis deployments
+// have always had), `name.0`, `name.1`, ... on more.
+inline std::string axis_name(const std::string& name, std::size_t axis, std::size_t axes) {
+  return axes == 1 ? name : name + "." + std::to_string(axis);
+}
+
 enum class SignalFormat {
   kReal,  // written with 10 significant digits
   kFlag,  // 0 or 1, written as an integer

@@ -80,9 +80,6 @@ inline void contact_forces(const Walls& walls, std::size_t axes, const AxisState
   }
 }
 
-// The force along the walls' normals: ‖f_e‖ in a corner, f_n against one wall.
-double normal_force(const Walls& walls, std::size_t axes, const AxisState* s);
-
 // Slave against its walls: m_s a = f_cs - f_e - b_s v - k_s x, axis by axis.
 struct SlaveWallDynamics {
   const Impedance* slave = nullptr;  // per axis
@@ -101,17 +98,11 @@ struct SlaveWallDynamics {
       a[i] = (f_cs[i] - fe[i] - z.damping * s[i].v - z.stiffness * s[i].x) / z.mass;
     }
   }
-  // One axis: the same arithmetic without the loops over axes, which RK4's forty calls a
-  // period made a quarter of the slave's cost.
+  // One axis: a constant axis count, so that the inlined contact law loses its loops over
+  // axes, which RK4's forty calls a period made a quarter of the slave's cost.
   double acceleration1(const AxisState& s, double f_cs) const {
     double fe = 0.0;
-    for (std::size_t w = 0; w < walls->count; ++w) {
-      const Wall& wall = walls->wall[w];
-      const double p = wall.normal[0] * s.x - wall.offset;
-      if (p <= 0.0) continue;
-      fe += wall.normal[0] *
-            std::max(0.0, wall.stiffness * p + wall.damping * (wall.normal[0] * s.v));
-    }
+    contact_forces(*walls, 1, &s, &fe);
     const Impedance& z = slave[0];
     return (f_cs - fe - z.damping * s.v - z.stiffness * s.x) / z.mass;
   }

@@ -36,14 +36,12 @@ void validate_knots(const std::vector<model::Knot>& intent, const std::string& n
 
 void OperatorParams::validate(std::size_t axes) const {
   if (axes == 0) {
-    axes = std::max({arm_axes.mass.size(), arm_axes.damping.size(), arm_axes.stiffness.size()});
+    axes = arm_axes.longest();
     for (std::size_t i = 1; i < kMaxAxes; ++i) {
       if (!intent[i].empty()) axes = std::max(axes, i + 1);
     }
   }
-  require_per_axis(arm_axes.mass, axes, "arm.mass");
-  require_per_axis(arm_axes.damping, axes, "arm.damping");
-  require_per_axis(arm_axes.stiffness, axes, "arm.stiffness");
+  arm_axes.require_axes(axes, "arm");
   for (std::size_t i = 0; i < axes; ++i) {
     const model::Impedance z = arm(i);
     require(z.mass > 0.0, "arm.mass", z.mass, "must be > 0");

@@ -90,7 +90,7 @@ TEST(Walls, AnObliqueWallPushesAlongItsNormalOnly) {
   EXPECT_NEAR(fe[0], 1000.0 * pen / std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(fe[1], fe[0], 1e-15) << "along the normal: x and y alike";
   EXPECT_EQ(fe[2], 0.0);
-  EXPECT_NEAR(model::normal_force(w, 3, s.data()), 1000.0 * pen, 1e-12);
+  EXPECT_NEAR(std::hypot(fe[0], fe[1], fe[2]), 1000.0 * pen, 1e-12) << "f_n along the normal";
   s[0].x = 0.01;  // n . x = 0.0071 < offset: outside
   model::contact_forces(w, 3, s.data(), fe.data());
   EXPECT_EQ(fe[0], 0.0);

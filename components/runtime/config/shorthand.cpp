@@ -8,6 +8,7 @@
 #include "controller/adaptive_mpc_params.h"
 #include "environment/environment.h"
 #include "framework/impedance.h"
+#include "framework/signal.h"
 #include "model/raised_cosine.h"
 #include "operator/operator.h"
 #include "relay/relay_params.h"
@@ -111,20 +112,11 @@ fw::AxisImpedance device_model(const DeviceParams& p) {
 }
 
 // [f_cs, f_cm] per axis holding each axis at rest where it starts: the walls' force there, the
-// springs and the intent. A plant whose lists disagree with `axes` gets [0, 0]: its component
-// reports the list when the graph is built, naming the file and key.
+// springs and the intent. The plant's sections are already checked against `axes` (Plant).
 std::vector<double> rest_command(const OperatorParams& op, const DeviceParams& master,
                                  const DeviceParams& slave, const EnvironmentParams& env,
                                  const Deployment& d) {
   const std::size_t n = d.axes;
-  try {
-    slave.validate(n);
-    master.validate(n);
-    env.validate(n);
-    op.validate(n);
-  } catch (const ParamError&) {
-    return {0.0, 0.0};
-  }
   const model::AxisValues xs0 = slave.initial_positions(), xm0 = master.initial_positions();
   model::AxesState at{};
   for (std::size_t i = 0; i < n; ++i) at[i].x = xs0[i];
@@ -195,11 +187,7 @@ void set_recording(Deployment& d, const AdaptiveMpcParams& c) {
     cols.emplace_back(name, source);
   };
   const auto axis_col = [&](const std::string& name, const std::string& source) {
-    if (n == 1) return col(name, source);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::string a = "." + std::to_string(i);
-      col(name + a, source + a);
-    }
+    for (std::size_t i = 0; i < n; ++i) col(fw::axis_name(name, i, n), fw::axis_name(source, i, n));
   };
   axis_col("x_m", "master.x");
   axis_col("v_m", "master.v");

@@ -1,5 +1,7 @@
 #include "runtime/record/metrics.h"
 
+#include "framework/signal.h"
+
 namespace tether::runtime {
 
 MetricsAccumulator::MetricsAccumulator(const RecordingLayout& layout, const Deployment& d)
@@ -14,9 +16,8 @@ MetricsAccumulator::MetricsAccumulator(const RecordingLayout& layout, const Depl
       dme_(layout.index("delay_model_error")) {
   if (d.axes == 1) return;
   for (std::size_t i = 0; i < d.axes; ++i) {
-    const std::string n = "." + std::to_string(i);
-    const AxisColumns c{layout.index("x_m" + n), layout.index("x_s" + n), layout.index("f_h" + n),
-                        layout.index("f_e" + n)};
+    const auto col = [&](const char* name) { return layout.index(fw::axis_name(name, i, d.axes)); };
+    const AxisColumns c{col("x_m"), col("x_s"), col("f_h"), col("f_e")};
     if (c.xm == kNone || c.xs == kNone || c.fh == kNone || c.fe == kNone) {
       axis_columns_.clear();  // a graph that does not record every axis: no per-axis metrics
       return;

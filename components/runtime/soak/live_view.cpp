@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "framework/signal.h"
 #include "runtime/dds/participant_app.h"
 #include "runtime/dds/security_access.h"
 #include "runtime/graph/graph.h"
@@ -30,8 +31,7 @@ SignalTap tap(dds::DdsContext& ctx, const runtime::Deployment& d, const runtime:
   SignalTap t;
   const runtime::Column* first = nullptr;
   for (std::size_t i = 0; i < d.axes; ++i) {
-    const std::string name = d.axes == 1 ? column : column + "." + std::to_string(i);
-    const std::size_t c = layout.index(name);
+    const std::size_t c = layout.index(fw::axis_name(column, i, d.axes));
     if (c == runtime::RecordingLayout::kNone) return t;
     const runtime::Column& col = layout.columns()[c];
     if (col.source != runtime::Column::Source::kSignal) return t;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "framework/faults.h"
+#include "framework/signal.h"
 #include "runtime/soak/fault_attribution.h"
 #include "runtime/soak/soak_csv.h"
 #include "runtime/soak/soak_result.h"
@@ -223,7 +224,7 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
       std::isfinite(get("metrics.axes")) ? std::max(1.0, get("metrics.axes")) : 1.0);
   const auto per_axis = [axes](std::vector<std::string> cols, const std::string& name) {
     for (std::size_t i = 0; i < axes; ++i) {
-      cols.push_back(axes == 1 ? name : name + "." + std::to_string(i));
+      cols.push_back(fw::axis_name(name, i, axes));
     }
     return cols;
   };

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "framework/signal.h"
 #include "model/device_dynamics.h"
 #include "plot/plot_error.h"
 
@@ -165,18 +166,14 @@ void read_deployment(const fs::path& path, RunFacts& f) {
 
 }  // namespace
 
-std::string axis_column(const std::string& name, std::size_t axis, std::size_t axes) {
-  return axes == 1 ? name : name + "." + std::to_string(axis);
-}
-
 std::vector<std::string> recorded_columns(std::size_t axes) {
   std::vector<std::string> names = {"t"};
   for (const char* q : {"x_m", "x_s"}) {
-    for (std::size_t i = 0; i < axes; ++i) names.push_back(axis_column(q, i, axes));
+    for (std::size_t i = 0; i < axes; ++i) names.push_back(fw::axis_name(q, i, axes));
   }
   if (axes == 1) names.push_back("x_t");
   for (const char* q : {"f_h", "f_e", "fh_star"}) {
-    for (std::size_t i = 0; i < axes; ++i) names.push_back(axis_column(q, i, axes));
+    for (std::size_t i = 0; i < axes; ++i) names.push_back(fw::axis_name(q, i, axes));
   }
   for (const char* q :
        {"d", "dq_dt", "delay_margin", "delay_model_error", "tau1", "tau2", "active"}) {

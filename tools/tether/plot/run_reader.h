@@ -51,9 +51,8 @@ struct Run {
 };
 
 // The recording.csv columns the figures use, read by name: on more axes than one, those of
-// a quantity per axis are `name.0`, `name.1`, ... and there is no x_t.
+// a quantity per axis are fw::axis_name's `name.0`, `name.1`, ... and there is no x_t.
 std::vector<std::string> recorded_columns(std::size_t axes);
-std::string axis_column(const std::string& name, std::size_t axis, std::size_t axes);
 
 // Reads and checks a run folder. Throws PlotInputError naming the folder, file, line or key.
 Run read_run(const std::string& dir);

@@ -1,5 +1,7 @@
 #include "plot/series.h"
 
+#include "framework/signal.h"
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -52,7 +54,7 @@ struct Inputs {
         tau2(c["tau2"]),
         active(c["active"]) {
     for (std::size_t i = 0; i < axes; ++i) {
-      const auto at = [&](const char* name) { return &c[axis_column(name, i, axes)]; };
+      const auto at = [&](const char* name) { return &c[fw::axis_name(name, i, axes)]; };
       axis.push_back({at("x_m"), at("x_s"), axes == 1 ? at("x_t") : nullptr, at("f_h"), at("f_e"),
                       at("fh_star")});
     }
