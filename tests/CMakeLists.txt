@@ -18,6 +18,7 @@ add_executable(tether-unit-tests
   unit/test_monitor_decimator.cpp
   unit/test_monitor_plan.cpp
   unit/test_monitor_axes.cpp
+  unit/test_monitor_server.cpp
   unit/test_deployment_bounds.cpp
   unit/test_graph_controller.cpp
   unit/test_relay_faults.cpp

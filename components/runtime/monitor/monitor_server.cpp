@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <thread>
 
 #include "runtime/monitor/assets.h"
@@ -74,6 +75,11 @@ struct MonitorServer::Impl {
   MonitorStore& store;
   httplib::Server svr;
   std::atomic<bool> stopping{false};
+  // httplib's stop() does nothing until listen has begun, so a stop that comes first (a
+  // Ctrl-C just after start, under load) would be lost and serve() would block for ever.
+  // serve() and stop() agree under this lock on which of them was first.
+  std::mutex order;
+  std::atomic<bool> serving{false};
 };
 
 MonitorServer::MonitorServer(MonitorStore& store) : impl_(std::make_unique<Impl>(store)) {
@@ -168,12 +174,24 @@ int MonitorServer::bind(int port) {
 }
 
 void MonitorServer::serve() {
+  {
+    const std::lock_guard<std::mutex> lock(impl_->order);
+    if (impl_->stopping.load()) return;  // stopped before it began
+    impl_->serving.store(true);
+  }
   impl_->svr.listen_after_bind();
+  impl_->serving.store(false);
 }
 
 void MonitorServer::stop() {
   if (!impl_) return;
-  impl_->stopping.store(true);
+  {
+    const std::lock_guard<std::mutex> lock(impl_->order);
+    impl_->stopping.store(true);
+  }
+  // serve() may be between the lock and httplib's first statement: a few instructions of a
+  // thread that is already running, so yielding to it ends quickly.
+  while (impl_->serving.load() && !impl_->svr.is_running()) std::this_thread::yield();
   impl_->svr.stop();
 }
 

@@ -35,7 +35,8 @@ class MonitorServer {
   // Binds 127.0.0.1:port (0: a free port); returns the port. Throws ServerError naming the
   // address and the reason (e.g. "127.0.0.1:8765: Address already in use").
   int bind(int port);
-  void serve();  // blocks until stop()
+  // Blocks until stop(), from any thread; a stop() that came first makes it return at once.
+  void serve();
   void stop();
   std::uint64_t frames_sent() const { return frames_.load(); }
 
