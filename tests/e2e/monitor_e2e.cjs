@@ -6,7 +6,8 @@
 // first frame that said so (or as its restart, when that comes first), and back after
 // --restart; that what the page assembled equals /api/range once the run stopped; and that
 // --replay of the finished run folder shows it. Screenshots go to ARTIFACTS. Every wait is
-// bounded. Exit 0 pass, 1 fail, 77 skip (no Chromium).
+// bounded. Exit 0 pass, 1 fail, 77 skip (no Chromium, or a failure while the run says its
+// machine did not keep 1 kHz).
 'use strict';
 const fs = require('fs');
 const path = require('path');
@@ -20,6 +21,7 @@ const chromium = t.chromiumOrSkip();
 const { check, until, pageUntil } = t;
 const start = (args, name) => t.start(BIN, args, name);
 const url = t.monitorUrl;
+const runDir = path.join(ART, 'run');
 
 // A screenshot of the page, paused while it is taken: on a loaded 2-core machine a page
 // redrawing eight software-rendered charts 20 times a second can starve the capture past
@@ -55,7 +57,6 @@ function childrenMatching(parent, needle) {
 
 async function main() {
   fs.mkdirSync(ART, { recursive: true });
-  const runDir = path.join(ART, 'run');
   fs.rmSync(runDir, { recursive: true, force: true });
   for (const f of ['live.png', 'slave-lost.png', 'live-1min.png', 'replay.png', 'failure.png']) {
     fs.rmSync(path.join(ART, f), { force: true });  // no stale artifact from an earlier run
@@ -260,4 +261,4 @@ async function main() {
   }
 }
 
-t.runMain(main);
+t.runMain(main, runDir);

@@ -73,9 +73,30 @@ function monotonicS() {
   return Number(process.hrtime.bigint()) / 1e9;
 }
 
-// Runs main(), prints PASS or FAIL, stops every child it started (SIGTERM, then SIGKILL after
-// 15 s) and exits 0 or 1.
-function runMain(main) {
+// Why a real-time run's folder says the machine did not keep 1 kHz ('' when it did, or when
+// it wrote no summary): its own overload verdict, as the C++ tests read it
+// (tests/support/summary.h, overload_reason).
+function overloadReason(runDir) {
+  let s;
+  try {
+    s = JSON.parse(fs.readFileSync(require('path').join(runDir, 'summary.json'), 'utf8'));
+  } catch (_) {
+    return '';
+  }
+  if (s.overloaded !== true) return '';
+  return `the machine did not keep 1 kHz: ${s.late_periods_worst} woke more than a period late ` +
+    `on ${(s.late_periods_max_fraction * 100).toFixed(1)}% of its ticks` +
+    (s.diverged ? `, and the loop diverged at t = ${s.diverged_at_s} s` : '');
+}
+
+// Runs main(), stops every child it started (SIGTERM, then SIGKILL after 15 s), prints PASS,
+// FAIL or SKIP and exits 0, 1 or 77. With `runDir`, the folder of a real-time run the test
+// started: a failure while that run says its machine was overloaded is a skip, naming the
+// failure and the verdict, as the C++ real-time tests skip (TETHER_SKIP_IF_OVERLOADED). The
+// verdict is read once the run has stopped, since a stopped run writes it: on a shared 2-core
+// machine that woke the loops late on 10% of their ticks the paper's loop diverged after the
+// slave's restart, a failure of the machine and not of what the test checks.
+function runMain(main, runDir) {
   main().then(() => 0, (e) => {
     console.log(e.stack || String(e));
     for (const c of children) console.log(`--- ${c.label} output ---\n${c.out.slice(-3000)}`);
@@ -88,12 +109,18 @@ function runMain(main) {
       const r = await Promise.race([c.exited, new Promise((res) => setTimeout(() => res(null), 15000))]);
       if (r === null) c.kill('SIGKILL');
     }
-    console.log(rc === 0 ? 'PASS' : 'FAIL');
+    const overloaded = rc === 1 && runDir ? overloadReason(runDir) : '';
+    if (overloaded) {
+      console.log(`SKIP: ${overloaded}; the failure above describes the machine's load`);
+      rc = 77;
+    }
+    console.log(rc === 0 ? 'PASS' : rc === 77 ? 'SKIP' : 'FAIL');
     process.exit(rc);
   });
 }
 
-module.exports = { chromiumOrSkip, launch, start, until, check, pageUntil, monitorUrl, monotonicS, runMain };
+module.exports = { chromiumOrSkip, launch, start, until, check, pageUntil, monitorUrl, monotonicS, runMain,
+  overloadReason };
 
 // In the page: every bucket the page assembled from the stream against what /api/range
 // serves for the same buckets now. Returns the buckets compared, those that differ (the
