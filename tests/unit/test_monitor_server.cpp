@@ -15,8 +15,7 @@ namespace {
 // Bounded: a serve() that never returns fails the test instead of hanging it. The future is
 // left to the caller, whose destructor would join it; `release` stops it first.
 bool returns_within(std::future<void>& f, MonitorServer& server, double bound_s) {
-  const bool done =
-      f.wait_for(std::chrono::duration<double>(bound_s)) == std::future_status::ready;
+  const bool done = f.wait_for(std::chrono::duration<double>(bound_s)) == std::future_status::ready;
   if (!done) server.stop();  // a second stop once it listens, so the test can end
   return done;
 }
