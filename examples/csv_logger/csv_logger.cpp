@@ -38,7 +38,10 @@ class CsvLogger final : public fw::Component {
       : p_(p),
         in_(s.input<DeviceSample>("in", fw::InputPolicy::hold(), "the device state to log")),
         which_(p.field == "x" ? 0 : (p.field == "v" ? 1 : 2)) {
-    s.phase(0.9);  // after the devices' samples of the tick
+    // After the devices' samples of the tick (phase 0), with half a period either side: at
+    // 0.9, a process that woke 0.1 ms late in real time already had the slave's next sample
+    // and logged that (0.2-0.8 % of rows on a quiet 2-core machine).
+    s.phase(0.5);
     s.signal("rows", "", "rows written so far", &rows_);
   }
   ~CsvLogger() override { close(); }
