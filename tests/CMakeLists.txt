@@ -38,8 +38,11 @@ add_executable(tether-unit-tests
   unit/test_discovery_attempts.cpp
   unit/test_multi_axis.cpp
 )
+# cpp-httplib's client, for the monitor server's test (test_monitor_server.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(tether-unit-tests PRIVATE tether_components tether_model tether_runtime tether_launch
-                      tether_monitor tether_soak tether_compare GTest::gtest_main)
+                      tether_monitor tether_soak tether_compare GTest::gtest_main PkgConfig::HTTPLIB)
 target_include_directories(tether-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tether-unit-tests PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tether-unit-tests DISCOVERY_TIMEOUT 60)
@@ -182,10 +185,10 @@ set_tests_properties(e2e.MonitorStreamFidelity PROPERTIES
 set(TETHER_SOAK_CI_DIR ${CMAKE_BINARY_DIR}/soak-ci)
 add_test(NAME soak.ci COMMAND sh -c
   "rm -rf '${TETHER_SOAK_CI_DIR}' && exec '$<TARGET_FILE:tether>' soak '${PROJECT_SOURCE_DIR}/tests/soak/ci.yaml' --out '${TETHER_SOAK_CI_DIR}'")
-# Labelled `soak`, so `ctest -L soak` runs just these two (and `-LE soak` all but them).
+# Labelled `soak`, so `ctest -L soak` runs just the soaks (and `-LE soak` all but them).
 set_tests_properties(soak.ci PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_SETUP soak_ci
                      LABELS soak)
-# The same on three axes: the verdict from the tables' per-axis columns (about 35 s).
+# The same on three axes: the verdict from the tables' per-axis columns (about 25 s).
 add_test(NAME soak.three_axes COMMAND sh -c
   "rm -rf '${CMAKE_BINARY_DIR}/soak-three-axes' && exec '$<TARGET_FILE:tether>' soak '${PROJECT_SOURCE_DIR}/tests/soak/three-axes.yaml' --quiet --out '${CMAKE_BINARY_DIR}/soak-three-axes'")
 set_tests_properties(soak.three_axes PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS soak)

@@ -7,15 +7,15 @@
 
 #include "common/device_integrator.h"
 #include "common/param_error.h"
+#include "framework/impedance.h"
 #include "framework/params.h"
 #include "model/teleop_model.h"
 
 namespace tether {
 
-struct DeviceParams {
-  std::vector<double> mass{1.0};                // [kg] per axis
-  std::vector<double> damping{1.0};             // [N s/m]
-  std::vector<double> stiffness{0.0};           // [N/m]
+// The plant: mass [kg], damping [N s/m] and stiffness [N/m] per axis, and axis(i).
+struct DeviceParams : fw::AxisImpedance {
+  DeviceParams() : fw::AxisImpedance(model::Impedance{1.0, 1.0, 0.0}) {}
   std::vector<double> initial_position{-0.05};  // [m], at rest
   std::vector<double> initial_command{0.0};     // force in force before any command arrives [N]
   double substep_s = 1e-4;                      // RK4 sub-step inside the period
@@ -29,10 +29,6 @@ struct DeviceParams {
 
   CommandChecks command_checks(double period_s) const {
     return {period_s, command_max_lead_s, command_max_jump_s, command_limit_n};
-  }
-  // Axis i's mass-damper-spring.
-  model::Impedance axis(std::size_t i) const {
-    return {fw::per_axis(mass, i), fw::per_axis(damping, i), fw::per_axis(stiffness, i)};
   }
   AxisValues initial_positions() const { return values(initial_position); }
   AxisValues initial_commands() const { return values(initial_command); }
@@ -78,12 +74,7 @@ struct DeviceParams {
       for (const auto& kl : lists) axes = std::max(axes, kl.second->size());
     }
     for (const auto& [key, list] : lists) require_per_axis(*list, axes, key);
-    for (std::size_t i = 0; i < axes; ++i) {
-      const model::Impedance z = axis(i);
-      require_positive(z.mass, "mass");
-      require_non_negative(z.damping, "damping");
-      require_non_negative(z.stiffness, "stiffness");
-    }
+    require_values(axes, "");
     require(substep_s > 0.0 && substep_s <= 1e-3, "substep_s", substep_s, "must be in (0, 0.001]");
   }
 

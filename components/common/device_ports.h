@@ -37,7 +37,8 @@ class DevicePorts {
     seq = static_cast<double>(s.command_seq);
   }
   // The state a restarted incarnation resumes from: what its predecessor last recorded.
-  static model::AxesState recorded(const fw::RecordedState& last, std::size_t axes) {
+  model::AxesState recorded(const fw::RecordedState& last) const {
+    const std::size_t axes = integrator_.axes();
     model::AxesState st{};
     for (std::size_t i = 0; i < axes; ++i) {
       st[i] = {last.at(axis_name("x", i, axes), 0.0), last.at(axis_name("v", i, axes), 0.0)};

@@ -166,16 +166,22 @@ class AdaptiveMpcComponent : public fw::Component {
                                           "K2/M2", "D2/M2", "1/M2"};
     static const char* const kThetaUnit[7] = {"1/s^2", "1/s", "1/kg", "N/kg",
                                               "1/s^2", "1/s", "1/kg"};
+    // Each core's, as its last step left it (a frozen core's too), read in place: the cores
+    // live behind unique_ptrs that never move.
+    const auto at = [this](std::size_t a) -> const AxisTelemetry& {
+      return controller_.axis_telemetry(a);
+    };
     for (int i = 0; i < 7; ++i) {
       for (std::size_t a = 0; a < n; ++a) {
         s.signal(axis_name("theta" + std::to_string(i + 1), a, n), kThetaUnit[i],
-                 std::string("estimate of ") + kTheta[i] + axis_doc(a, n), &theta_[a][i], out);
+                 std::string("estimate of ") + kTheta[i] + axis_doc(a, n), at(a).theta.data() + i,
+                 out);
       }
     }
     for (std::size_t a = 0; a < n; ++a)
-      s.signal(axis_name("y1", a, n), "", "output y1 (27)" + axis_doc(a, n), &y_[a][0]);
+      s.signal(axis_name("y1", a, n), "", "output y1 (27)" + axis_doc(a, n), at(a).y.data());
     for (std::size_t a = 0; a < n; ++a)
-      s.signal(axis_name("y2", a, n), "", "output y2 (28)" + axis_doc(a, n), &y_[a][1]);
+      s.signal(axis_name("y2", a, n), "", "output y2 (28)" + axis_doc(a, n), at(a).y.data() + 1);
     s.signal("sample_stamp", "s", "when the slave sample behind m was taken", &tm_.sample_stamp);
     s.signal("lambda", "1/s", "output gain used this step", &tm_.lambda);
     s.signal("identifying", "", "1 while theta adapts", &identifying_, SignalFormat::kFlag);
@@ -185,14 +191,12 @@ class AdaptiveMpcComponent : public fw::Component {
       const std::string c = std::to_string(i + 1);
       for (std::size_t a = 0; a < n; ++a) {
         s.signal(axis_name("X" + c, a, n), "", "observed state X_k(" + c + ")" + axis_doc(a, n),
-                 &X_[a][i]);
+                 at(a).X.data() + i);
         s.signal(axis_name("xhat" + c, a, n), "",
-                 "predicted state at q(t_k), component " + c + axis_doc(a, n), &xhat_[a][i]);
+                 "predicted state at q(t_k), component " + c + axis_doc(a, n),
+                 at(a).xhat.data() + i);
       }
     }
-  }
-  static std::string axis_doc(std::size_t a, std::size_t n) {
-    return n == 1 ? "" : ", axis " + std::to_string(a);
   }
   void record(const CommandSample& cmd, const ControllerTelemetry& tm) {
     tm_ = tm;
@@ -200,17 +204,6 @@ class AdaptiveMpcComponent : public fw::Component {
     identifying_ = tm.identifying ? 1.0 : 0.0;
     f_cs_ = cmd.f_cs;
     f_cm_ = cmd.f_cm;
-    // Each core's, as its last step left it: what tm has for axis 0, frozen or not.
-    for (std::size_t a = 0; a < controller_.axes(); ++a) {
-      const AxisTelemetry& at = controller_.axis_telemetry(a);
-      for (int i = 0; i < 7; ++i) theta_[a][i] = at.theta(i);
-      y_[a][0] = at.y(0);
-      y_[a][1] = at.y(1);
-      for (int i = 0; i < 6; ++i) {
-        X_[a][i] = at.X(i);
-        xhat_[a][i] = at.xhat(i);
-      }
-    }
   }
 
   Controller controller_;
@@ -232,10 +225,6 @@ class AdaptiveMpcComponent : public fw::Component {
   ControllerTelemetry tm_;
   double active_ = 0.0, identifying_ = 0.0;
   AxisValues f_cs_{}, f_cm_{};
-  double theta_[kMaxAxes][7] = {};
-  double y_[kMaxAxes][2] = {};
-  double X_[kMaxAxes][6] = {};
-  double xhat_[kMaxAxes][6] = {};
 };
 
 // The constant-delay controller of the paper's ref. [1]: m = t - d0, nothing measured.

@@ -139,15 +139,15 @@ ControllerParams AdaptiveMpcParams::controller(double period_s, std::size_t axes
   const std::size_t pairs = initial_command.size() / 2;
   require(pairs == 1 || pairs == axes, "initial_command", initial_command.size(),
           "needs [f_cs, f_cm] or a pair per axis (axes: " + std::to_string(axes) + ")");
-  for (std::size_t i = 0; i < axes; ++i) {
+  for (std::size_t i = 1; i < axes; ++i) {  // axis 0's: known and u_init, below
     c.master_axis[i] = master_model.axis(i);
     c.slave_axis[i] = slave_model.axis(i);
     const std::size_t p = pairs == 1 ? 0 : 2 * i;
     c.u_init_axis[i] << initial_command[p], initial_command[p + 1];
   }
   c.contact_normal = contact_normal;
-  c.known.master = c.master_axis[0];
-  c.known.slave = c.slave_axis[0];
+  c.known.master = master_model.axis(0);
+  c.known.slave = slave_model.axis(0);
   c.known.tool = tool;
   c.known.alpha_p = alpha_p;
   c.known.alpha_f = alpha_f;

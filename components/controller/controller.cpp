@@ -44,7 +44,7 @@ void ControllerParams::validate_frame() const {
     const auto same = [](const model::Impedance& a, const model::Impedance& b) {
       return a.mass == b.mass && a.damping == b.damping && a.stiffness == b.stiffness;
     };
-    if (!same(master_axis[i], master_axis[0]) || !same(slave_axis[i], slave_axis[0])) {
+    if (!same(master_axis[i], known.master) || !same(slave_axis[i], known.slave)) {
       throw ParamError("contact_normal", "needs the same device model on every axis (axis " +
                                              std::to_string(i) +
                                              " differs): in a rotated frame they would couple");

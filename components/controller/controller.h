@@ -44,8 +44,8 @@ struct ControllerParams {
   double constant_delay_s = 0.0;
   model::Vec2 u_init = model::Vec2::Zero();
   std::shared_ptr<const model::KnownDelay> known_delay;  // required by kKnown
-  // More axes than one: axis i's devices and initial command (known.master/slave and u_init
-  // are axis 0's).
+  // More axes than one: axis i's devices and initial command, for i >= 1. Axis 0's are
+  // known.master/slave and u_init, held once: index 0 of these is not used.
   std::size_t axes = 1;
   std::array<model::Impedance, kMaxAxes> master_axis{}, slave_axis{};
   std::array<model::Vec2, kMaxAxes> u_init_axis = zeros<model::Vec2, kMaxAxes>();

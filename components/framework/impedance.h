@@ -21,10 +21,6 @@ inline Checks& impedance(Visit& v, const std::string& key, model::Impedance& z,
   });
 }
 
-}  // namespace tether::fw
-
-namespace tether::fw {
-
 // The same group with a value per axis: each of mass, damping and stiffness one number (every
 // axis) or one per axis.
 struct AxisImpedance {
@@ -42,6 +38,15 @@ struct AxisImpedance {
     require_per_axis(mass, axes, key + ".mass");
     require_per_axis(damping, axes, key + ".damping");
     require_per_axis(stiffness, axes, key + ".stiffness");
+  }
+  // A ParamError naming `prefix` + "mass" (...) unless every axis' values are in range.
+  void require_values(std::size_t axes, const std::string& prefix) const {
+    for (std::size_t i = 0; i < axes; ++i) {
+      const model::Impedance z = axis(i);
+      require_positive(z.mass, prefix + "mass");
+      require_non_negative(z.damping, prefix + "damping");
+      require_non_negative(z.stiffness, prefix + "stiffness");
+    }
   }
 };
 

@@ -15,7 +15,6 @@ class MasterComponent final : public fw::Component {
                                           "the hand's law: intent f_h* and arm impedance")),
         ports_(s, device_.integrator(),
                "position, velocity, hand force f_h and the echo of the command in force") {
-    axes_ = s.axes();
     device_.check_commands(s.period_s());  // what the input's filter applies
     axis_signals(s, "x", "m", "position x_m", ports_.x.data(), fw::SignalFormat::kReal,
                  fw::SignalLimit::kPosition);
@@ -42,7 +41,7 @@ class MasterComponent final : public fw::Component {
     }
   }
   void resume(const fw::RecordedState& last) override {
-    device_.resume(DevicePorts::recorded(last, axes_), last.t);
+    device_.resume(ports_.recorded(last), last.t);
   }
   double link_round_trip_s() const override { return ports_.round_trip_s(); }
   fw::Counters counters() const override { return ports_.counters(); }
@@ -52,7 +51,6 @@ class MasterComponent final : public fw::Component {
   fw::In<OperatorSample>& operator_;
   DevicePorts ports_;  // after the law input: the table's columns keep their order
   AxisValues fh_star_{};
-  std::size_t axes_ = 1;
 };
 
 }  // namespace

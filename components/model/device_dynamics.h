@@ -17,6 +17,11 @@ namespace tether::model {
 // The most axes a device has: a 6-DOF haptic pair. Samples hold this many, fixed, so that
 // they and everything that steps them stay allocation-free.
 inline constexpr std::size_t kMaxAxes = 6;
+// Whether `n` is an axis count a device may have: a whole number in [1, kMaxAxes] (not NaN).
+constexpr bool is_axis_count(double n) {
+  return n >= 1.0 && n <= static_cast<double>(kMaxAxes) &&
+         n == static_cast<double>(static_cast<long>(n));
+}
 // The most walls an environment has: the faces of a box in kMaxAxes axes.
 inline constexpr std::size_t kMaxWalls = 2 * kMaxAxes;
 

@@ -8,9 +8,9 @@
 namespace tether {
 namespace {
 
+// A non-empty list (validate() requires it first, naming the axis).
 void validate_knots(const std::vector<model::Knot>& intent, const std::string& name,
                     double repeat_s) {
-  require(!intent.empty(), name, intent.size(), "needs at least one knot");
   for (std::size_t i = 0; i < intent.size(); ++i) {
     const std::string key = name + "[" + std::to_string(i) + "]";
     require(std::isfinite(intent[i].t) && std::isfinite(intent[i].value), key, intent[i].t,
@@ -42,12 +42,7 @@ void OperatorParams::validate(std::size_t axes) const {
     }
   }
   arm_axes.require_axes(axes, "arm");
-  for (std::size_t i = 0; i < axes; ++i) {
-    const model::Impedance z = arm(i);
-    require(z.mass > 0.0, "arm.mass", z.mass, "must be > 0");
-    require_non_negative(z.damping, "arm.damping");
-    require_non_negative(z.stiffness, "arm.stiffness");
-  }
+  arm_axes.require_values(axes, "arm.");
   require_non_negative(repeat_s, "repeat_s");
   for (std::size_t i = 0; i < axes; ++i) {
     require(!intent[i].empty(), intent_key(i), "none",
@@ -63,7 +58,7 @@ void OperatorParams::validate(std::size_t axes) const {
   }
 }
 
-Operator::Operator(const OperatorParams& params, std::size_t axes) : params_(params), axes_(axes) {
+Operator::Operator(const OperatorParams& params, std::size_t axes) : params_(params) {
   params_.validate(axes);
   for (std::size_t i = 0; i < axes; ++i) {
     profiles_.emplace_back(params.intent[i]);
@@ -79,7 +74,7 @@ OperatorSample Operator::step(double t) const {
   OperatorSample o = law_;
   o.stamp = t;
   const double tc = cycle_time(t);
-  for (std::size_t i = 0; i < axes_; ++i) {
+  for (std::size_t i = 0; i < profiles_.size(); ++i) {
     const model::ValueRate f = profiles_[i].at(tc);
     o.fh_star[i] = f.value;
     o.fh_star_rate[i] = f.rate;

@@ -44,9 +44,8 @@ class Operator {
 
  private:
   OperatorParams params_;
-  std::size_t axes_;
-  std::vector<model::RaisedCosineProfile> profiles_;
-  OperatorSample law_;  // the arm's impedance, filled once
+  std::vector<model::RaisedCosineProfile> profiles_;  // one per axis
+  OperatorSample law_;                                // the arm's impedance, filled once
 };
 
 }  // namespace tether

@@ -16,7 +16,6 @@ class SlaveComponent final : public fw::Component {
         ports_(s, device_.integrator(),
                "position, velocity, contact force f_e and the echo of the command in force") {
     device_.check_commands(s.period_s());  // what the input's filter applies
-    axes_ = s.axes();
     axis_signals(s, "x", "m", "position x_s", ports_.x.data(), fw::SignalFormat::kReal,
                  fw::SignalLimit::kPosition);
     axis_signals(s, "v", "m/s", "velocity", ports_.v.data());
@@ -34,7 +33,7 @@ class SlaveComponent final : public fw::Component {
     ports_.publish(s);
   }
   void resume(const fw::RecordedState& last) override {
-    device_.resume(DevicePorts::recorded(last, axes_), last.t);
+    device_.resume(ports_.recorded(last), last.t);
   }
   double link_round_trip_s() const override { return ports_.round_trip_s(); }
   fw::Counters counters() const override { return ports_.counters(); }
@@ -43,7 +42,6 @@ class SlaveComponent final : public fw::Component {
   SlaveDevice device_;
   fw::In<EnvironmentSample>& environment_;
   DevicePorts ports_;  // after the law input: the table's columns keep their order
-  std::size_t axes_ = 1;
 };
 
 }  // namespace

@@ -46,9 +46,6 @@ async function waitForData(page, seconds, what) {
     SHOWN, seconds, what);
 }
 
-// The least and the greatest value of a column of recording.csv.
-const extremes = t.recordingExtremes;
-
 async function main() {
   fs.mkdirSync(ART, { recursive: true });
   const runDir = path.join(ART, 'pd-run');
@@ -79,7 +76,7 @@ async function main() {
     await waitForData(page, 30, 'every shown chart to receive data in replay');
     // The whole run is in the window: its extremes are those of recording.csv (stored as
     // 32-bit floats: a relative 1e-6 is far above their rounding, far below any real error).
-    const [lo, hi] = extremes(runDir, 'f_cs');
+    const [lo, hi] = t.recordingExtremes(runDir, 'f_cs');
     const page_ = await page.evaluate(() => {
       const h = window.__tether;
       const r = h.ring();

@@ -26,9 +26,6 @@ const EXPECTED = {
   delay: ['telemetry.d', 'imposed.d_imposed'],
 };
 
-// The least and the greatest value of a column of recording.csv.
-const extremes = t.recordingExtremes;
-
 async function main() {
   fs.mkdirSync(ART, { recursive: true });
   const runDir = path.join(ART, 'three-axis-run');
@@ -70,7 +67,7 @@ async function main() {
     // (32-bit floats on the page: a relative 1e-6 is above their rounding).
     for (const [key, column] of [['slave.x_s.0', 'x_s.0'], ['slave.x_s.2', 'x_s.2'], ['master.f_h.1', 'f_h.1'],
       ['telemetry.theta5.2', 'theta5.2']]) {
-      const [lo, hi] = extremes(runDir, column);
+      const [lo, hi] = t.recordingExtremes(runDir, column);
       const seen = await page.evaluate((k) => {
         const h = window.__tether;
         const r = h.ring();

@@ -6,8 +6,8 @@
 // first frame that said so (or as its restart, when that comes first), and back after
 // --restart; that what the page assembled equals /api/range once the run stopped; and that
 // --replay of the finished run folder shows it. Screenshots go to ARTIFACTS. Every wait is
-// bounded. Exit 0 pass, 1 fail, 77 skip (no Chromium, or a failure while the run says its
-// machine did not keep 1 kHz).
+// bounded. Exit 0 pass, 1 fail, 77 skip (no Chromium, or a timing failure while the run says
+// its machine did not keep 1 kHz).
 'use strict';
 const fs = require('fs');
 const path = require('path');
@@ -18,7 +18,7 @@ const SRC = process.env.TETHER_SOURCE_DIR;
 const ART = process.env.ARTIFACTS;
 const DOMAIN = process.env.DOMAIN || '221';
 const chromium = t.chromiumOrSkip();
-const { check, until, pageUntil } = t;
+const { check, checkTimed, until, pageUntil } = t;
 const start = (args, name) => t.start(BIN, args, name);
 const url = t.monitorUrl;
 const runDir = path.join(ART, 'run');
@@ -138,9 +138,9 @@ async function main() {
       const after = sentAt - killedAt;
       check(shown === status, `the page showed "${status}" in the first frame that carried it (frame ${seq}; the row said "${shown}")`);
       if (status === 'lost') {
-        check(after <= 1.0, `slave lost ${(after * 1e3).toFixed(0)} ms after kill -9 on the server's clock (<= 1000)`);
+        checkTimed(after <= 1.0, `slave lost ${(after * 1e3).toFixed(0)} ms after kill -9 on the server's clock (<= 1000)`);
       } else {
-        check(after <= 1.0 && run.out.includes(died),
+        checkTimed(after <= 1.0 && run.out.includes(died),
           `slave shown ${status} (its restart, before the old one's lease lapsed) ${(after * 1e3).toFixed(0)} ms after kill -9 (<= 1000)`);
       }
     }
@@ -152,7 +152,7 @@ async function main() {
       const r = document.querySelector('tr[data-component="slave"]');
       return r && (r.dataset.status === 'ok' || r.dataset.status === 'safe');
     }).catch(() => false)) || (run.exitCode !== null ? 'ended' : false), 30);
-    check(back === true && run.out.includes(died),
+    checkTimed(back === true && run.out.includes(died),
       back === 'ended' ? `the run ended (exit ${run.exitCode}) before the slave came back: ` +
         run.out.split('\n').filter((l) => l.includes('diverged')).join(' ')
         : `slave back (restarted, as the run reported) ${((t.monotonicS() - killedAt) * 1e3).toFixed(0)} ms after the kill`);
@@ -169,7 +169,7 @@ async function main() {
     const sent = (f1[2] - f0[2]) / (f1[3] - f0[3]);
     check(f1[2] - f0[2] === f1[0] - f0[0] && f1[4] === f0[4],
       `every frame sent reached the page: ${f1[0] - f0[0]} received, sequence ${f0[2]} to ${f1[2]}, no errors`);
-    check(fps >= 20, `the page received ${fps.toFixed(1)} frames/s (>= 20); the server sent ${sent.toFixed(1)} /s`);
+    checkTimed(fps >= 20, `the page received ${fps.toFixed(1)} frames/s (>= 20); the server sent ${sent.toFixed(1)} /s`);
     const render = await page.evaluate(() => [...window.__tether.renderMs].sort((a, b) => a - b));
     console.log(`render time per frame: median ${render[render.length >> 1].toFixed(1)} ms, ` +
       `max ${render[render.length - 1].toFixed(1)} ms over ${render.length} frames`);
@@ -184,12 +184,12 @@ async function main() {
       diff.sort((x, y) => x - y);
       return [diff.length, diff[diff.length >> 1]];
     });
-    check(dd[0] > 100 && dd[1] < 0.003,
+    checkTimed(dd[0] > 100 && dd[1] < 0.003,
       `measured vs imposed round trip: median |difference| ${(dd[1] * 1e3).toFixed(2)} ms over ${dd[0]} buckets`);
     // The positions stay within 0.1 m of the wall at 0 (the devices start at -0.05 m): the
     // restarted slave resumed where it was rather than somewhere its plant integrated to.
     const v = await page.evaluate(() => window.__tether.last);
-    check(['master.x_m', 'slave.x_s', 'slave.x_t'].every((k) => Number.isFinite(v[k]) && Math.abs(v[k]) < 0.1),
+    checkTimed(['master.x_m', 'slave.x_s', 'slave.x_t'].every((k) => Number.isFinite(v[k]) && Math.abs(v[k]) < 0.1),
       `positions and the tool are live and within 0.1 m: ${JSON.stringify(v)}`);
     await snap(page, 'live.png');
 

@@ -2,6 +2,7 @@
 // says which is missing), child processes whose output is kept, bounded waits, checks.
 'use strict';
 const fs = require('fs');
+const path = require('path');
 const { spawn } = require('child_process');
 
 const CHROMIUM = '/usr/bin/chromium';
@@ -44,13 +45,28 @@ async function until(what, fn, seconds) {
   for (;;) {
     const v = await fn();
     if (v) return v;
-    if (Date.now() > end) throw new Error(`timed out after ${seconds} s waiting for ${what}`);
+    if (Date.now() > end) throw timingError(`timed out after ${seconds} s waiting for ${what}`);
     await new Promise((r) => setTimeout(r, 20));
   }
 }
 
+// A failure of what the machine's timing decides (a bounded wait that ran out, a check of the
+// loop's real-time behaviour): on a run that says its machine was overloaded it is a skip
+// (runMain). Every other failure is a failure.
+function timingError(msg) {
+  const e = new Error(msg);
+  e.timing = true;
+  return e;
+}
+
 function check(cond, msg) {
   if (!cond) throw new Error('FAILED: ' + msg);
+  console.log('ok: ' + msg);
+}
+
+// check() of real-time behaviour: how fast, how close to the imposed delay, how stable.
+function checkTimed(cond, msg) {
+  if (!cond) throw timingError('FAILED: ' + msg);
   console.log('ok: ' + msg);
 }
 
@@ -79,7 +95,7 @@ function monotonicS() {
 function overloadReason(runDir) {
   let s;
   try {
-    s = JSON.parse(fs.readFileSync(require('path').join(runDir, 'summary.json'), 'utf8'));
+    s = JSON.parse(fs.readFileSync(path.join(runDir, 'summary.json'), 'utf8'));
   } catch (_) {
     return '';
   }
@@ -91,15 +107,18 @@ function overloadReason(runDir) {
 
 // Runs main(), stops every child it started (SIGTERM, then SIGKILL after 15 s), prints PASS,
 // FAIL or SKIP and exits 0, 1 or 77. With `runDir`, the folder of a real-time run the test
-// started: a failure while that run says its machine was overloaded is a skip, naming the
-// failure and the verdict, as the C++ real-time tests skip (TETHER_SKIP_IF_OVERLOADED). The
-// verdict is read once the run has stopped, since a stopped run writes it: on a shared 2-core
-// machine that woke the loops late on 10% of their ticks the paper's loop diverged after the
-// slave's restart, a failure of the machine and not of what the test checks.
+// started: a timing failure (timingError) while that run says its machine was overloaded is a
+// skip, naming the failure and the verdict, as the C++ real-time tests skip
+// (TETHER_SKIP_IF_OVERLOADED). The verdict is read once the run has stopped, since a stopped
+// run writes it: on a shared 2-core machine that woke the loops late on 10% of their ticks the
+// paper's loop diverged after the slave's restart, a failure of the machine and not of what
+// the test checks.
 function runMain(main, runDir) {
+  let timing = false;
   main().then(() => 0, (e) => {
     console.log(e.stack || String(e));
     for (const c of children) console.log(`--- ${c.label} output ---\n${c.out.slice(-3000)}`);
+    timing = e.timing === true || e.name === 'TimeoutError';  // playwright's, too
     return 1;
   }).then(async (rc) => {
     for (const c of children) {
@@ -109,7 +128,7 @@ function runMain(main, runDir) {
       const r = await Promise.race([c.exited, new Promise((res) => setTimeout(() => res(null), 15000))]);
       if (r === null) c.kill('SIGKILL');
     }
-    const overloaded = rc === 1 && runDir ? overloadReason(runDir) : '';
+    const overloaded = rc === 1 && timing && runDir ? overloadReason(runDir) : '';
     if (overloaded) {
       console.log(`SKIP: ${overloaded}; the failure above describes the machine's load`);
       rc = 77;
@@ -119,8 +138,8 @@ function runMain(main, runDir) {
   });
 }
 
-module.exports = { chromiumOrSkip, launch, start, until, check, pageUntil, monitorUrl, monotonicS, runMain,
-  overloadReason };
+module.exports = { chromiumOrSkip, launch, start, until, check, checkTimed, pageUntil, monitorUrl,
+  monotonicS, runMain };
 
 // In the page: every bucket the page assembled from the stream against what /api/range
 // serves for the same buckets now. Returns the buckets compared, those that differ (the
@@ -160,8 +179,6 @@ module.exports.streamAgainstRange = streamAgainstRange;
 
 // [min, max] of a column of a run folder's recording.csv (what a chart's line must span).
 function recordingExtremes(dir, name) {
-  const fs = require('fs');
-  const path = require('path');
   const lines = fs.readFileSync(path.join(dir, 'recording.csv'), 'utf8').trim().split('\n');
   const i = lines[0].split(',').indexOf(name);
   if (i < 0) throw new Error(`recording.csv has no column ${name}`);

@@ -266,14 +266,19 @@ TEST_F(PaperRun, MeasuredMIsTheImposedMOfTheSampleUsedWithinOneMillisecond) {
       << within << " of " << n << " within 1 ms; worst " << worst * 1e3 << " ms";
 }
 
+// Each component of the loop missed its inputs' deadline on at most 0.1 % of its samples.
+void expect_misses_below_one_per_mille(const std::string& summary) {
+  for (const char* c : {"master", "slave", "controller", "relay"}) {
+    const double misses = json_number(summary, "deadline_misses", c);
+    const double samples = json_number(summary, "samples_in", c);
+    EXPECT_LE(misses, 0.001 * samples) << c << ": " << misses << " misses in " << samples;
+  }
+}
+
 TEST_F(PaperRun, DeadlineMissesStayBelowOnePerMilleOfSamples) {
   ASSERT_EQ(exit_code_, 0) << *output_;
   TETHER_SKIP_IF_OVERLOADED(*summary_);
-  for (const char* c : {"master", "slave", "controller", "relay"}) {
-    const double misses = json_number(*summary_, "deadline_misses", c);
-    const double samples = json_number(*summary_, "samples_in", c);
-    EXPECT_LE(misses, 0.001 * samples) << c << ": " << misses << " misses in " << samples;
-  }
+  expect_misses_below_one_per_mille(*summary_);
 }
 
 TEST_F(PaperRun, AgreesWithTheLockstepSimulator) {
@@ -337,12 +342,6 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_pair("paper-constant-delay-100ms.yaml", kDomainDiverge + 1),
                       std::make_pair("paper-constant-delay-200ms.yaml", kDomainDiverge + 2)));
 
-}  // namespace
-}  // namespace tether
-
-namespace tether {
-namespace {
-
 constexpr int kDomainSixAxes = 56;
 
 // Six axes: every sample carries all six, at 1 kHz on two cores. 26 s: free motion and the
@@ -362,11 +361,7 @@ TEST(SixAxisRun, SixAxesRunAt1kHzWithFewerDeadlineMissesThanOnePerMille) {
   EXPECT_TRUE(std::all_of(x5.begin(), x5.end(), [](double x) { return x < 0.0; }))
       << "axis 5 stays inside its limits";
   TETHER_SKIP_IF_OVERLOADED(summary);
-  for (const char* c : {"master", "slave", "controller", "relay"}) {
-    const double misses = json_number(summary, "deadline_misses", c);
-    const double samples = json_number(summary, "samples_in", c);
-    EXPECT_LE(misses, 0.001 * samples) << c << ": " << misses << " misses in " << samples;
-  }
+  expect_misses_below_one_per_mille(summary);
   fs::remove_all(dir);
 }
 

@@ -52,7 +52,7 @@ TEST(ExampleRun, SevenProcessesRunThePdBaselineAndTheLoggerWritesWhatTheSlaveSen
   ASSERT_GT(t_log.size(), 2900u) << "the logger wrote too few rows";
   ASSERT_LE(t_log.size(), 3001u);
   auto is_slaves = [&](double x, long k) {
-    if (k < 0 || k >= 3001) return false;
+    if (k < 0 || k >= static_cast<long>(x_s.size())) return false;
     const double xs = x_s[static_cast<std::size_t>(k)];
     return std::abs(x - xs) <= 1e-9 * (1.0 + std::abs(xs));
   };

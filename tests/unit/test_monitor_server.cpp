@@ -5,19 +5,38 @@
 
 #include <chrono>
 #include <future>
+#include <thread>
 
 #include "runtime/monitor/monitor_server.h"
 #include "runtime/monitor/monitor_store.h"
 
+// Last: its <resolv.h> defines _res, a name Eigen (in the headers above) uses.
+#include <httplib.h>
+
 namespace tether::monitor {
 namespace {
 
-// Bounded: a serve() that never returns fails the test instead of hanging it. The future is
-// left to the caller, whose destructor would join it; `release` stops it first.
+// Bounded: a serve() that has not returned fails the test. A second stop then ends it once it
+// listens, so that the future's destructor (which joins) does not hang the test (if that stop
+// were lost too, ctest's timeout would end it).
 bool returns_within(std::future<void>& f, MonitorServer& server, double bound_s) {
   const bool done = f.wait_for(std::chrono::duration<double>(bound_s)) == std::future_status::ready;
   if (!done) server.stop();  // a second stop once it listens, so the test can end
   return done;
+}
+
+// An HTTP answer from 127.0.0.1:port within bound_s: serve() is serving (a connection alone
+// would only reach the kernel's backlog, which bind() already opened).
+bool answers(int port, double bound_s) {
+  httplib::Client client("127.0.0.1", port);
+  client.set_connection_timeout(1);
+  client.set_read_timeout(1);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(bound_s);
+  while (std::chrono::steady_clock::now() < until) {
+    if (const auto res = client.Get("/api/health")) return res->status == 200;
+    std::this_thread::yield();
+  }
+  return false;
 }
 
 TEST(MonitorServer, AStopBeforeServeBeginsMakesServeReturnAtOnce) {
@@ -45,10 +64,10 @@ TEST(MonitorServer, AStopRightAfterTheServingThreadStartsIsNeverLost) {
 TEST(MonitorServer, AStopWhileListeningEndsServe) {
   MonitorStore store(RunMeta{}, 1.0);
   MonitorServer server(store);
-  ASSERT_GT(server.bind(0), 0);
+  const int port = server.bind(0);
+  ASSERT_GT(port, 0);
   std::future<void> serving = std::async(std::launch::async, [&] { server.serve(); });
-  // Not yet stopped: serve() is still serving (it would have returned otherwise).
-  EXPECT_EQ(serving.wait_for(std::chrono::milliseconds(200)), std::future_status::timeout);
+  ASSERT_TRUE(answers(port, 10.0)) << "serve() never answered";
   server.stop();
   EXPECT_TRUE(returns_within(serving, server, 10.0));
 }

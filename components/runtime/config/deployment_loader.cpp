@@ -54,8 +54,7 @@ void parse_timing(const MapReader& top, Deployment& d) {
                                " TB in the paper's columns); a run has at most 1e+09 ticks");
   }
   const double axes = top.number_or("axes", 1.0);
-  if (!(axes >= 1.0 && axes <= static_cast<double>(model::kMaxAxes) &&
-        axes == static_cast<double>(static_cast<long>(axes)))) {
+  if (!model::is_axis_count(axes)) {
     top.fail("axes", "must be a whole number in [1, " + std::to_string(model::kMaxAxes) +
                          "] (got " + to_text(axes) + ")");
   }

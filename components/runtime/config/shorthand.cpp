@@ -104,11 +104,7 @@ RelayPart read_relay(const MapReader& r, const ReadContext& ctx, const Deploymen
 
 // The controller's model of a device: the device's own values, per axis.
 fw::AxisImpedance device_model(const DeviceParams& p) {
-  fw::AxisImpedance z;
-  z.mass = p.mass;
-  z.damping = p.damping;
-  z.stiffness = p.stiffness;
-  return z;
+  return p;
 }
 
 // [f_cs, f_cm] per axis holding each axis at rest where it starts: the walls' force there, the

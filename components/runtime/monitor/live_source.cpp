@@ -4,6 +4,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -186,7 +187,10 @@ struct LiveSource::Impl {
     for (std::size_t st = 0; st < kStreams; ++st) {
       const auto& src = sources[st];
       bool mine = false;
-      float v[kMaxCuratedColumns] = {};
+      // Only the stream's columns are read (StreamRing::push): zeroing all kMaxCuratedColumns
+      // for every stream of every frame would be wasted on the listener's 1 kHz path.
+      float v[kMaxCuratedColumns];
+      std::fill_n(v, src.size(), 0.0f);
       for (std::size_t c = 0; c < src.size(); ++c) {
         if (src[c].node != node) continue;
         mine = true;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "framework/signal.h"
 #include "model/device_dynamics.h"
 
 namespace tether::monitor {
@@ -59,7 +60,7 @@ void add_columns(const RecordingLayout& layout, const std::string& name, StreamS
   }
   const std::size_t before = s.columns.size();
   for (std::size_t i = 0; i < model::kMaxAxes; ++i) {
-    const std::string axis = name + "." + std::to_string(i);
+    const std::string axis = fw::axis_name(name, i, model::kMaxAxes);  // name.i
     const std::size_t a = layout.index(axis);
     if (a == RecordingLayout::kNone) break;
     s.columns.push_back(recorded(layout, axis, a));

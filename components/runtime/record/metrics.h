@@ -60,7 +60,10 @@ class MetricsAccumulator {
   struct AxisColumns {
     std::size_t xm, xs, fh, fe;
   };
-  void add_axes(const double* r, double t);
+  // The tracking and force figures of a row; true while in contact. `counted`: past
+  // metrics_from_s.
+  bool add_one_axis(const double* r, double t, bool counted);
+  bool add_axes(const double* r, double t, bool counted);
   void add_steady(RmsMax& steady, double t, double e) const;
 
   const Deployment& d_;

@@ -220,8 +220,7 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   r.ticks = n;
 
   // More axes than one: the tables have a column per axis (x.0, f_cs.0, ...), after these.
-  const auto axes = static_cast<std::size_t>(
-      std::isfinite(get("metrics.axes")) ? std::max(1.0, get("metrics.axes")) : 1.0);
+  const std::size_t axes = spec.axes;
   const auto per_axis = [axes](std::vector<std::string> cols, const std::string& name) {
     for (std::size_t i = 0; i < axes; ++i) {
       cols.push_back(fw::axis_name(name, i, axes));

@@ -294,6 +294,7 @@ SoakSpec load_soak_spec(const std::string& path, const std::vector<std::string>&
     throw DeploymentError(path + ": deployment: " + e.what());
   }
   s.period_s = d.period_s;
+  s.axes = d.axes;
   s.components = d.instance_names();
   for (const runtime::InstanceSpec& i : d.components) {
     if (s.relay.empty() && i.params->clone()->channel_settings()) {

@@ -51,6 +51,7 @@ struct SoakSpec {
   std::vector<std::string> overrides;  // for the deployment (set:), in order
   double duration_s = 0.0;
   double period_s = 1e-3;  // the deployment's
+  std::size_t axes = 1;    // the deployment's: its tables have a column per axis above 1
   std::uint64_t seed = 1;
   double progress_s = 10.0;    // a progress line this often when not on a terminal
   double rss_warmup_s = 20.0;  // RSS growth is measured from this long after each start

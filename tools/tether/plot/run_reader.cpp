@@ -57,8 +57,7 @@ void read_summary(const fs::path& path, RunFacts& f) {
   f.first_contact_s = optional_number(j, "metrics", "first_contact_s");
   // Written for a run of more axes than one.
   if (const std::optional<double> axes = optional_number(j, "metrics", "axes")) {
-    if (!(*axes >= 1 && *axes <= static_cast<double>(model::kMaxAxes) &&
-          *axes == std::floor(*axes))) {
+    if (!model::is_axis_count(*axes)) {
       throw PlotInputError(path.string() + ": \"metrics.axes\" is not 1 to " +
                            std::to_string(model::kMaxAxes));
     }
