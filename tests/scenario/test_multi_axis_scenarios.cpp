@@ -29,20 +29,27 @@ Simulated simulate(const std::string& file, const std::vector<std::string>& colu
   return r;
 }
 
-const runtime::SimResult& paper() {
-  static const runtime::SimResult r = simulate("deployment/paper.yaml", {}).result;
+// What the box's first axis is compared with, bit for bit.
+const std::vector<std::string> kPaperColumns = {"x_m",  "x_s",  "f_h",   "f_e",
+                                                "f_cm", "f_cs", "theta5"};
+
+// The one-axis paper run, simulated once for every test here.
+const Simulated& paper_run() {
+  static const Simulated r = simulate("deployment/paper.yaml", kPaperColumns);
   return r;
+}
+const runtime::SimResult& paper() {
+  return paper_run().result;
 }
 
 TEST(ThreeAxisBox, ItsFirstAxisIsThePapersRunBitForBit) {
   // Axis 0 has the paper's intent, plant and wall (the box's x face at 0): decoupled axes and
   // one shared delay model leave it exactly the paper's, whatever the other axes do.
-  const std::vector<std::string> paper_cols = {"x_m",  "x_s",  "f_h",   "f_e",
-                                               "f_cm", "f_cs", "theta5"};
+  const std::vector<std::string>& paper_cols = kPaperColumns;
   std::vector<std::string> box_cols;
   box_cols.reserve(paper_cols.size());
   for (const std::string& c : paper_cols) box_cols.push_back(c + ".0");
-  const Simulated one = simulate("deployment/paper.yaml", paper_cols);
+  const Simulated& one = paper_run();
   const Simulated box = simulate("deployment/three-axis-box.yaml", box_cols);
   ASSERT_EQ(one.columns[0].size(), box.columns[0].size());
   for (std::size_t c = 0; c < paper_cols.size(); ++c) {

@@ -7,27 +7,19 @@
 #include <cmath>
 
 #include "controller/controller.h"
+#include "support/moving_plant.h"
 #include "support/paper.h"
 
 namespace tether {
 namespace {
 
 constexpr double kTs = 1e-3;
-constexpr double kEchoLag = 0.06;  // the echoed command was sent this long before t
+using test::kEchoLag;
 
-// A plausible moving plant that the model does not match exactly, so θ̂ moves when it may.
+// One axis of test::moving_plant, which the model does not match exactly.
 struct Plant {
   DeviceSample master, slave;
-  void at(double t) {
-    master.has_command = slave.has_command = true;
-    master.stamp = slave.stamp = t - kEchoLag / 2;
-    master.x[0] = -0.05 + 0.01 * std::sin(t);
-    slave.x[0] = master.x[0] + 1e-4 * std::cos(3 * t);
-    master.v[0] = slave.v[0] = 0.01 * std::cos(t);
-    master.force[0] = 0.2 * std::sin(2 * t);
-    master.command_sent_at = slave.command_sent_at = t - kEchoLag;
-    master.command_applied_at = slave.command_applied_at = t - kEchoLag / 2;
-  }
+  void at(double t) { test::moving_plant(t, 1, master, slave); }
 };
 
 class ControllerRefused : public ::testing::Test {

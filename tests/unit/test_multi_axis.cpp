@@ -11,6 +11,7 @@
 #include "environment/environment.h"
 #include "model/device_dynamics.h"
 #include "operator/operator.h"
+#include "support/moving_plant.h"
 #include "support/paper.h"
 #include "support/same_bits.h"
 
@@ -179,21 +180,7 @@ TEST(OperatorParams, EveryAxisNeedsItsKnotsAndNoMore) {
   }
 }
 
-// A plausible moving plant on each axis, echoing the command sent 60 ms earlier; axis i's
-// motion is scaled so that the axes differ.
-void plant_at(double t, std::size_t axes, DeviceSample& master, DeviceSample& slave) {
-  master.has_command = slave.has_command = true;
-  master.stamp = slave.stamp = t - 0.03;
-  for (std::size_t i = 0; i < axes; ++i) {
-    const double a = 1.0 + 0.5 * static_cast<double>(i);
-    master.x[i] = -0.05 + 0.01 * a * std::sin(a * t);
-    slave.x[i] = master.x[i] + 1e-4 * std::cos(3 * t);
-    master.v[i] = slave.v[i] = 0.01 * a * a * std::cos(a * t);
-    master.force[i] = 0.2 * std::sin(2 * a * t);
-  }
-  master.command_sent_at = slave.command_sent_at = t - 0.06;
-  master.command_applied_at = slave.command_applied_at = t - 0.03;
-}
+using test::moving_plant;
 
 // The paper's profile (period clock, known delay) and the robust one (sample clock, schedule,
 // measured delay): the two ways the tool and the round trip are stepped.
@@ -215,7 +202,7 @@ TEST_P(MultiAxisController, EachAxisCoreIsTheSingleAxisControllerOnThatAxisBitFo
   DeviceSample m, s;
   for (long k = 0; k < 3000; ++k) {
     const double t = static_cast<double>(k) * 1e-3;
-    plant_at(t, n, m, s);
+    moving_plant(t, n, m, s);
     const ControllerOutput out = multi.step(k, {&m, &s});
     for (std::size_t i = 0; i < n; ++i) {
       const DeviceSample mi = axis_alone(m, i), si = axis_alone(s, i);
@@ -243,7 +230,7 @@ TEST(MultiAxisFrame, AContactNormalAlongADeviceAxisChangesNothing) {
   Controller rotated(test::controller_params(test::paper_deployment(framed)));
   DeviceSample m, s;
   for (long k = 0; k < 2000; ++k) {
-    plant_at(static_cast<double>(k) * 1e-3, 3, m, s);
+    moving_plant(static_cast<double>(k) * 1e-3, 3, m, s);
     const ControllerOutput a = plain.step(k, {&m, &s});
     const ControllerOutput b = rotated.step(k, {&m, &s});
     for (std::size_t i = 0; i < 3; ++i) {

@@ -9,6 +9,7 @@
 #include "controller/controller.h"
 #include "runtime/monitor/monitor_store.h"
 #include "runtime/sim/lockstep_executor.h"
+#include "support/moving_plant.h"
 #include "support/paper.h"
 
 namespace {
@@ -34,20 +35,10 @@ TEST(NoAllocation, ControllerStepNeverAllocates) {
   const runtime::Deployment d = test::paper_deployment();
   Controller controller(test::controller_params(d));
   DeviceSample master, slave;
-  master.has_command = slave.has_command = true;
-  master.x[0] = slave.x[0] = -0.05;
   long allocations_in_step = 0;
   for (long k = 0; k < 3000; ++k) {
     const double t = static_cast<double>(k) * 1e-3;
-    // A plausible moving plant, echoing the command sent 60 ms earlier.
-    master.stamp = slave.stamp = t - 0.03;
-    master.x[0] = -0.05 + 0.01 * std::sin(t);
-    slave.x[0] = master.x[0] + 1e-4 * std::cos(3 * t);
-    master.v[0] = 0.01 * std::cos(t);
-    slave.v[0] = master.v[0];
-    master.force[0] = 0.2 * std::sin(2 * t);
-    master.command_sent_at = slave.command_sent_at = t - 0.06;
-    master.command_applied_at = slave.command_applied_at = t - 0.03;
+    test::moving_plant(t, 1, master, slave);
     const long before = g_allocations.load();
     const ControllerOutput out = controller.step(k, {&master, &slave});
     allocations_in_step += g_allocations.load() - before;

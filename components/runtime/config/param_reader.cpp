@@ -84,11 +84,12 @@ class ParamReader final : public fw::ParamVisitor {
   }
   fw::Checks& field(const fw::FieldInfo& f, std::vector<double>& v, std::size_t size) override {
     if (begin(f)) {
-      if (size == fw::kPerAxis && m_->node(f.key).IsScalar()) {
-        v = {m_->number(f.key)};
+      if (size == fw::kPerAxis) {  // a number (every axis) or a non-empty list
+        v = m_->node(f.key).IsScalar() ? std::vector<double>{m_->number(f.key)}
+                                       : any_numbers(f.key);
+        if (v.empty()) m_->fail(f.key, "needs a number, or one per axis");
       } else {
-        v = size > 0 && size != fw::kPerAxis ? m_->numbers(f.key, size) : any_numbers(f.key);
-        if (size == fw::kPerAxis && v.empty()) m_->fail(f.key, "needs a number, or one per axis");
+        v = size > 0 ? m_->numbers(f.key, size) : any_numbers(f.key);
       }
     }
     checks_.look_at(nullptr, &v, nullptr);

@@ -8,6 +8,7 @@
 #include "runtime/dds/security_access.h"
 #include "runtime/graph/graph.h"
 #include "runtime/record/layout.h"
+#include "runtime/soak/tracking_norm.h"
 
 namespace tether::soak {
 namespace {
@@ -93,17 +94,9 @@ LiveFigures LiveView::poll() {
     if (s.safe) f.safe += (f.safe.empty() ? "" : ",") + name;
   }
   if (m.master.has() && m.slave.has()) {
-    const std::size_t n = m.master.index.size();
-    if (n == 1) {
-      f.xm_minus_xs_m = std::abs(m.master.value(0) - m.slave.value(0));
-    } else {  // ‖x_m − x_s‖ over the axes
-      double sq = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double e = m.master.value(i) - m.slave.value(i);
-        sq += e * e;
-      }
-      f.xm_minus_xs_m = std::sqrt(sq);
-    }
+    f.xm_minus_xs_m = tracking_norm(m.master.index.size(), [&m](std::size_t i) {
+      return m.master.value(i) - m.slave.value(i);
+    });
   }
   return f;
 }

@@ -13,6 +13,7 @@
 #include "runtime/soak/fault_attribution.h"
 #include "runtime/soak/soak_csv.h"
 #include "runtime/soak/soak_result.h"
+#include "runtime/soak/tracking_norm.h"
 
 namespace tether::soak {
 namespace {
@@ -240,14 +241,10 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   // The controller's columns by what they are: safe, d, delay_model_error, active, the two
   // ages, then f_cs and f_cm per axis; the devices': safe, command_seq, age, then x per axis.
   enum { kSafe = 0, kD = 1, kDme = 2, kActive = 3, kAgeMaster = 4, kAgeSlave = 5, kForces = 6 };
+  enum { kDevSafe = 0, kDevSeq = 1, kDevAge = 2, kDevX = 3 };
   const auto tracking = [&](std::size_t k) {
-    if (axes == 1) return std::abs(mas.cols[3][k] - sla.cols[3][k]);
-    double sq = 0.0;  // ‖x_m − x_s‖ over the axes
-    for (std::size_t i = 0; i < axes; ++i) {
-      const double e = mas.cols[3 + i][k] - sla.cols[3 + i][k];
-      sq += e * e;
-    }
-    return std::sqrt(sq);
+    return tracking_norm(
+        axes, [&](std::size_t i) { return mas.cols[kDevX + i][k] - sla.cols[kDevX + i][k]; });
   };
   const PerTick rel = per_tick(r.run_dir + "/relay.csv", {"t"}, n);
   const RelayCounters counters = relay_counters(r.run_dir + "/relay.csv", n);
@@ -260,10 +257,11 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
   std::vector<double> worst_age(n, kNaN), track(n, kNaN), rtt(n, kNaN), dme(n, kNaN);
   for (std::size_t k = 0; k < ran; ++k) {
     const bool down = ctl.down(k) || mas.down(k) || sla.down(k) || rel.down(k) || opr.down(k);
-    unsafe[k] = down || ctl.cols[kSafe][k] > 0.5 || mas.cols[0][k] > 0.5 || sla.cols[0][k] > 0.5;
+    unsafe[k] = down || ctl.cols[kSafe][k] > 0.5 || mas.cols[kDevSafe][k] > 0.5 ||
+                sla.cols[kDevSafe][k] > 0.5;
     double a = kNaN;
-    for (double x :
-         {ctl.cols[kAgeMaster][k], ctl.cols[kAgeSlave][k], mas.cols[2][k], sla.cols[2][k]}) {
+    for (double x : {ctl.cols[kAgeMaster][k], ctl.cols[kAgeSlave][k], mas.cols[kDevAge][k],
+                     sla.cols[kDevAge][k]}) {
       if (std::isfinite(x) && !(a >= x)) a = x;
     }
     worst_age[k] = a;
@@ -334,7 +332,7 @@ SoakResult evaluate(const SoakSpec& spec, const std::string& dir) {
       if (ctl.present[k] && !finite) ++nan;
       for (const PerTick* dev : {&mas, &sla}) {
         if (k > 0 && dev->present[k] && dev->present[k - 1] &&
-            dev->cols[1][k] < dev->cols[1][k - 1])
+            dev->cols[kDevSeq][k] < dev->cols[kDevSeq][k - 1])
           ++out_of_order;
       }
     }

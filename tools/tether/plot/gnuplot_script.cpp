@@ -223,8 +223,7 @@ void plot_command(std::ostream& g, const FigureInput& in, const Panel& p, bool f
   for (std::size_t i = 0; i < in.runs.size(); ++i) {
     for (const Curve& c : p.curves) {
       g << (i || &c != &p.curves.front() ? ", " : "") << quoted(in.runs[i].data_file)
-        << " u 1:" << static_cast<int>(c.column) << " "
-        << style(c, one ? c.colour : run_colour(i), false)
+        << " u 1:" << c.column << " " << style(c, one ? c.colour : run_colour(i), false)
         << (one && !c.dots ? " t '" + c.label + "'" : std::string(" notitle"));
     }
   }
