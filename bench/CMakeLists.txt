@@ -9,7 +9,7 @@ target_sources(tether-bench PRIVATE bench_matrix_exp.cpp)
 # jitter, and the components' CPU and RSS (bench/dds/; plain main, loopback profiles only).
 add_executable(tether-dds-bench
   dds/main.cpp dds/bench_util.cpp dds/pingpong.cpp dds/pingpong_run.cpp dds/jitter.cpp
-  dds/components.cpp dds/security_bench.cpp)
+  dds/components.cpp dds/security_bench.cpp dds/raw_side.cpp)
 target_link_libraries(tether-dds-bench PRIVATE tether_components tether_dds tether_security
                       CLI11::CLI11)
 target_compile_definitions(tether-dds-bench PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

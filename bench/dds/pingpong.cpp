@@ -38,6 +38,7 @@
 
 #include "bench_util.h"
 #include "pingpong_run.h"
+#include "raw_side.h"
 #include "runtime/dds/dds_context.h"
 #include "runtime/dds/endpoints.h"
 #include "runtime/dds/periodic_loop.h"
@@ -47,7 +48,6 @@
 namespace tether::bench {
 namespace {
 
-namespace fdds = eprosima::fastdds::dds;
 using tether_msgs::Command;
 using tether_msgs::CommandPubSubType;
 using CmdWriter = dds::Writer<Command, CommandPubSubType>;
@@ -58,8 +58,6 @@ constexpr std::int64_t kPeriodNs = 1'000'000;
 constexpr long kWarmup = 200;  // the first 200 samples (0.2 s) are not counted
 constexpr const char* kPing = "bench/ping";
 constexpr const char* kPong = "bench/pong";
-constexpr const char* kParticipantProfile = "loopback";
-constexpr const char* kPeriodicProfile = "periodic";
 constexpr int kToParent = 4;  // fds of the child
 constexpr int kFromParent = 3;
 constexpr std::int64_t kReady = 1;
@@ -134,74 +132,6 @@ bool read_all(int fd, void* p, std::size_t n, int timeout_ms) {
   return true;
 }
 
-// ---- raw Fast DDS -----------------------------------------------------------------------
-
-bool is_matched(fdds::DataWriter* w) {
-  fdds::PublicationMatchedStatus s;
-  return w->get_publication_matched_status(s) == ReturnCode_t::RETCODE_OK && s.current_count > 0;
-}
-bool is_matched(fdds::DataReader* r) {
-  fdds::SubscriptionMatchedStatus s;
-  return r->get_subscription_matched_status(s) == ReturnCode_t::RETCODE_OK && s.current_count > 0;
-}
-
-// One participant with a writer on `out` and a reader on `in` (with `listener` for
-// on_data_available), straight on the Fast DDS API, QoS from the named XML profiles.
-class RawSide {
- public:
-  RawSide(const std::string& qos_file, int domain, const std::string& name, const char* out,
-          const char* in, fdds::DataReaderListener* listener, const Properties& props) {
-    auto* f = fdds::DomainParticipantFactory::get_instance();
-    // Loading the same file again (a later phase of this process) is harmless.
-    f->load_XML_profiles_file(qos_file);
-    fdds::DomainParticipantQos pq;
-    if (f->get_participant_qos_from_profile(kParticipantProfile, pq) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error(qos_file + ": no participant profile " + kParticipantProfile);
-    }
-    pq.name(name);
-    for (const auto& [k, v] : props) pq.properties().properties().emplace_back(k, v);
-    participant_ = f->create_participant(static_cast<fdds::DomainId_t>(domain), pq);
-    if (!participant_) throw std::runtime_error("cannot create participant " + name);
-    fdds::TypeSupport type(new CommandPubSubType());
-    type.register_type(participant_);
-    auto* pub = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    auto* sub = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    auto* to = participant_->create_topic(out, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    auto* ti = participant_->create_topic(in, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    if (!pub || !sub || !to || !ti) throw std::runtime_error("cannot create raw entities");
-    writer_ = pub->create_datawriter_with_profile(to, kPeriodicProfile);
-    reader_ = sub->create_datareader_with_profile(ti, kPeriodicProfile, listener,
-                                                  fdds::StatusMask::data_available());
-    if (!writer_ || !reader_) throw std::runtime_error("cannot create raw writer/reader");
-  }
-  ~RawSide() { shutdown(); }
-  RawSide(const RawSide&) = delete;
-  RawSide& operator=(const RawSide&) = delete;
-  void shutdown() {
-    if (!participant_) return;
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-    participant_ = nullptr;
-  }
-  bool matched() const { return is_matched(writer_) && is_matched(reader_); }
-  fdds::DataWriter* writer() const { return writer_; }
-
- private:
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::DataWriter* writer_ = nullptr;
-  fdds::DataReader* reader_ = nullptr;
-};
-
-// Calls f on on_data_available (the raw echo, and the listener swapped onto Reader::raw()).
-class OnData : public fdds::DataReaderListener {
- public:
-  explicit OnData(std::function<void(fdds::DataReader*)> f) : f_(std::move(f)) {}
-  void on_data_available(fdds::DataReader* r) override { f_(r); }
-
- private:
-  std::function<void(fdds::DataReader*)> f_;
-};
-
 // Runs f when it goes out of scope.
 class Finally {
  public:
@@ -213,16 +143,6 @@ class Finally {
  private:
   std::function<void()> f_;
 };
-
-// Takes every sample queued on a raw reader.
-template <class F>
-void take_all(fdds::DataReader* r, F&& f) {
-  Command c;
-  fdds::SampleInfo info;
-  while (r->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) f(c);
-  }
-}
 
 dds::DdsProfiles profiles(const std::string& qos_file, int domain, const Properties& props) {
   dds::DdsProfiles p;
