@@ -38,12 +38,14 @@ TEST(ExampleRun, SevenProcessesRunThePdBaselineAndTheLoggerWritesWhatTheSlaveSen
   }
   EXPECT_EQ(pids.size(), 7u) << "each instance is its own process";
   // The logger's rows: at most one per tick, on the tick grid, each a position the slave's
-  // own table recorded. The logger steps at mid-tick and reads the newest sample, which in
-  // lockstep is the slave's of the same tick. In real time it is a neighbour's when a process
-  // ran late by less than a period (which the overload verdict, a period late, does not
-  // count): the previous tick's when the slave's sample came late, the next tick's when the
-  // logger woke late. It writes from the first tick it has a sample, so rows are matched by
-  // time.
+  // own table recorded, and never an older one than the row before it (the logger reads the
+  // newest sample its port accepted, and a port refuses older ones). The logger steps at
+  // mid-tick, so in lockstep that is the slave's sample of the same tick. In real time it is a
+  // neighbour's when a process ran late, by as much as it ran late: the previous ticks' while
+  // the slave's samples are late, later ticks' while the logger catches up after a late wake.
+  // A process stopped for 50 ms (SIGSTOP) gave rows 42 ticks ahead or 9 behind, so how near is
+  // a matter of timing, checked below only on a run that kept its rate. It writes from the
+  // first tick it has a sample, so rows are matched by time.
   const auto t_log = test::csv_column(log, "t");
   const auto x_log = test::csv_column(log, "x");
   const auto t_s = test::csv_column((dir / "run/slave.csv").string(), "t");
@@ -51,13 +53,12 @@ TEST(ExampleRun, SevenProcessesRunThePdBaselineAndTheLoggerWritesWhatTheSlaveSen
   ASSERT_EQ(t_s.size(), 3001u);
   ASSERT_GT(t_log.size(), 2900u) << "the logger wrote too few rows";
   ASSERT_LE(t_log.size(), 3001u);
-  auto is_slaves = [&](double x, long k) {
-    if (k < 0 || k >= static_cast<long>(x_s.size())) return false;
-    const double xs = x_s[static_cast<std::size_t>(k)];
-    return std::abs(x - xs) <= 1e-9 * (1.0 + std::abs(xs));
+  auto is_slaves = [&](double x, std::size_t k) {
+    if (k >= x_s.size()) return false;
+    return std::abs(x - x_s[k]) <= 1e-9 * (1.0 + std::abs(x_s[k]));
   };
-  constexpr long kNear = 20;  // ticks: a sample up to 20 ms old is still the slave's
   std::size_t same = 0;
+  std::size_t sent = 0;  // the slave's tick of the previous row's sample
   for (std::size_t i = 0; i < t_log.size(); ++i) {
     const long k = std::lround(t_log[i] / 1e-3);
     ASSERT_NEAR(t_log[i], 1e-3 * static_cast<double>(k), 1e-9) << "off the tick grid";
@@ -65,11 +66,15 @@ TEST(ExampleRun, SevenProcessesRunThePdBaselineAndTheLoggerWritesWhatTheSlaveSen
     if (i > 0) {
       ASSERT_GT(t_log[i], t_log[i - 1]);
     }
-    bool near = is_slaves(x_log[i], k + 1);
-    for (long j = k; j >= k - kNear && !near; --j) near = is_slaves(x_log[i], j);
-    ASSERT_TRUE(near) << "row at t = " << t_log[i] << " holds " << x_log[i]
-                      << ", which the slave did not send near that tick";
-    if (is_slaves(x_log[i], k)) ++same;
+    // The earliest tick from the previous row's on that sent this value: if any order of
+    // the slave's samples explains the rows, this one does.
+    std::size_t j = sent;
+    while (j < x_s.size() && !is_slaves(x_log[i], j)) ++j;
+    ASSERT_LT(j, x_s.size()) << "row at t = " << t_log[i] << " holds " << x_log[i]
+                             << ", which the slave did not send at or after t = " << t_s[sent]
+                             << " (the previous row's sample)";
+    sent = j;
+    if (is_slaves(x_log[i], static_cast<std::size_t>(k))) ++same;
   }
   TETHER_SKIP_IF_OVERLOADED(summary);
   // Most rows are the same tick's. Measured on a shared 2-core VM with nothing else of ours
