@@ -21,6 +21,7 @@ const { check, pageUntil } = t;
 const OWN = 'own-pd-0';  // the PD controller's chart: its signals in N
 const SHOWN = ['positions', 'forces', OWN];
 const HIDDEN = ['delay', 'rate', 'mq', 'qdot', 'model', 'theta'];
+const RUN_DIR = path.join(ART, 'pd-run');  // the live run's folder, and its overload verdict
 
 // The page's charts as it built them, and the points each holds now.
 async function chartsOf(page) {
@@ -48,7 +49,7 @@ async function waitForData(page, seconds, what) {
 
 async function main() {
   fs.mkdirSync(ART, { recursive: true });
-  const runDir = path.join(ART, 'pd-run');
+  const runDir = RUN_DIR;
   fs.rmSync(runDir, { recursive: true, force: true });
   const deployment = path.join(SRC, 'examples/pd-baseline.yaml');
   const sets = ['--set', `dds.domain=${DOMAIN}`, '--set', 'dds.participant_profile=loopback_udp'];
@@ -97,4 +98,4 @@ async function main() {
   }
 }
 
-t.runMain(main);
+t.runMain(main, RUN_DIR);

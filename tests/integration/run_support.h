@@ -3,6 +3,8 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -33,5 +35,29 @@ inline std::set<std::string> shm_files() {
     s.insert(e.path().filename().string());
   return s;
 }
+
+// The calling thread under SCHED_FIFO one above `priority` (the components'), from here to
+// release() or the end of the scope, so that what it does then is not preempted by them. If
+// it may not (not root, no CAP_SYS_NICE) it stays as it was.
+class FifoAbove {
+ public:
+  explicit FifoAbove(int priority) {
+    pthread_getschedparam(pthread_self(), &policy_, &param_);
+    const sched_param p{priority + 1};
+    raised_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+  }
+  FifoAbove(const FifoAbove&) = delete;
+  FifoAbove& operator=(const FifoAbove&) = delete;
+  ~FifoAbove() { release(); }
+  void release() {
+    if (raised_) pthread_setschedparam(pthread_self(), policy_, &param_);
+    raised_ = false;
+  }
+
+ private:
+  int policy_ = SCHED_OTHER;
+  sched_param param_{};
+  bool raised_ = false;
+};
 
 }  // namespace tether::test

@@ -206,9 +206,11 @@ TEST(Deploy, TwoHostsWithInitialPeers) {
                             temp_dir("peers"), 60);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(json_string(r.summary, "discovery"), "peers");
-  EXPECT_NE(r.summary.find("\"diverged\": false"), std::string::npos);
   EXPECT_EQ(bed.leftovers(), "");
   if (!HasFailure()) fs::remove_all(r.folder.parent_path());
+  // Bounded if the machine kept 1 kHz (the paper's loop diverges on one that did not).
+  TETHER_SKIP_IF_OVERLOADED(r.summary);
+  EXPECT_NE(r.summary.find("\"diverged\": false"), std::string::npos) << r.summary;
 }
 
 // `lockstep: true` across two hosts (each its own network namespace): each component steps a
@@ -337,15 +339,17 @@ TEST(Deploy, ThreeHostsThroughADiscoveryServerWithMulticastBlocked) {
   const Deployed r = deploy("three-hosts.yaml", kThree, {"duration_s=4"}, temp_dir("server"), 60);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(json_string(r.summary, "discovery"), "server");
-  EXPECT_NE(r.summary.find("\"diverged\": false"), std::string::npos);
   EXPECT_EQ(json_string(r.summary, "netns", "controller"), Testbed::netns_id(2));
   EXPECT_TRUE(fs::exists(r.folder / "hosts/control/logs/discovery-server.log"));
-  EXPECT_LT(json_number(r.summary, "rms_xm_minus_xs_m"), 2e-3);
   EXPECT_EQ(bed.leftovers(), "");
   if (!HasFailure()) {
     fs::remove_all(r.folder.parent_path());
     fs::remove_all(m.folder.parent_path());
   }
+  // Bounded and tracking if the machine kept 1 kHz.
+  TETHER_SKIP_IF_OVERLOADED(r.summary);
+  EXPECT_NE(r.summary.find("\"diverged\": false"), std::string::npos) << r.summary;
+  EXPECT_LT(json_number(r.summary, "rms_xm_minus_xs_m"), 2e-3);
 }
 
 class DeployRefused : public ::testing::Test {

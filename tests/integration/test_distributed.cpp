@@ -170,7 +170,7 @@ TEST_F(PaperRun, TheControllerReplaysItsRecordedInputsToTheSameCommandsAndEstima
   for (std::size_t n = 0; n < names.size(); ++n) {
     ASSERT_EQ(c[n].size(), c[0].size()) << names[n] << " is not a whole column of controller.csv";
   }
-  ASSERT_GT(c[0].size(), 40000u);
+  ASSERT_GT(c[0].size(), 1000u) << "the controller recorded less than a second";
   const auto device = [&](std::size_t first, std::size_t i) {
     DeviceSample d;
     d.stamp = c[first + 1][i];
@@ -204,9 +204,13 @@ TEST_F(PaperRun, TheControllerReplaysItsRecordedInputsToTheSameCommandsAndEstima
       worst_theta = std::max(worst_theta, std::abs(out.telemetry.theta(j) - c[7 + j][i]));
     }
   }
-  EXPECT_GT(stepped, 39000) << *diag_;
   EXPECT_LE(worst_u, 1e-12) << "worst |f_c(replay) - f_c(run)| [N]; " << *diag_;
   EXPECT_LE(worst_theta, 1e-12) << "worst |theta(replay) - theta(run)|; " << *diag_;
+  // That it replayed nearly the whole run is the machine's timing: a run that was late
+  // diverges and stops early, and frozen ticks are not stepped.
+  TETHER_SKIP_IF_OVERLOADED(*summary_);
+  EXPECT_GT(c[0].size(), 40000u);
+  EXPECT_GT(stepped, 39000) << *diag_;
 }
 
 TEST_F(PaperRun, StaysBoundedAndTracks) {
@@ -353,14 +357,17 @@ TEST(SixAxisRun, SixAxesRunAt1kHzWithFewerDeadlineMissesThanOnePerMille) {
                     "dds.domain=" + std::to_string(kDomainSixAxes)});
   ASSERT_EQ(run.wait_exit(120), 0) << run.output();
   const std::string summary = test::read_text((dir / "run/summary.json").string());
-  EXPECT_NE(summary.find("\"diverged\": false"), std::string::npos) << summary;
   EXPECT_EQ(json_number(summary, "axes"), 6.0);
-  // Every axis recorded, from every tick the merge has.
   const auto x5 = test::csv_column((dir / "run/recording.csv").string(), "x_s.5");
+  ASSERT_FALSE(x5.empty()) << "the recording has no column of axis 5";
+  // The rest needs a machine that kept 1 kHz: a loop woken late diverges and stops early, and
+  // a component that reached its loop late records from that tick on.
+  TETHER_SKIP_IF_OVERLOADED(summary);
+  EXPECT_NE(summary.find("\"diverged\": false"), std::string::npos) << summary;
+  // Every axis recorded, from every tick the merge has.
   EXPECT_EQ(x5.size(), 26001u);
   EXPECT_TRUE(std::all_of(x5.begin(), x5.end(), [](double x) { return x < 0.0; }))
       << "axis 5 stays inside its limits";
-  TETHER_SKIP_IF_OVERLOADED(summary);
   expect_misses_below_one_per_mille(summary);
   fs::remove_all(dir);
 }

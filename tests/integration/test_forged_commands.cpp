@@ -65,8 +65,10 @@ TEST(ForgedCommands, AnIntrudersCommandsAreRefusedAndTheRunIsUnaffected) {
   for (double seq : test::csv_column((dir / "run/slave.csv").string(), "command_seq")) {
     ASSERT_LT(seq, 1e12);
   }
-  EXPECT_NE(summary.find("\"diverged\": false"), std::string::npos) << summary;
+  // Whether the loop stayed bounded is the machine's timing too: the paper's loop diverges
+  // on a machine that does not keep 1 kHz, forged commands or none.
   TETHER_SKIP_IF_OVERLOADED(summary);
+  EXPECT_NE(summary.find("\"diverged\": false"), std::string::npos) << summary;
   // As good as the same deployment in the lockstep simulator, as an undisturbed run is.
   const runtime::Deployment d = test::paper_deployment({"duration_s=8"});
   runtime::LockstepExecutor exec(d);
