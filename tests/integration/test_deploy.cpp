@@ -91,7 +91,7 @@ class Testbed {
 };
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path p =
+  fs::path p =
       fs::path(::testing::TempDir()) / ("tether-deploy-" + std::to_string(getpid()) + "-" + name);
   fs::remove_all(p);
   fs::create_directories(p);
