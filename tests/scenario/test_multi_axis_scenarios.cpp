@@ -45,16 +45,15 @@ const runtime::SimResult& paper() {
 TEST(ThreeAxisBox, ItsFirstAxisIsThePapersRunBitForBit) {
   // Axis 0 has the paper's intent, plant and wall (the box's x face at 0): decoupled axes and
   // one shared delay model leave it exactly the paper's, whatever the other axes do.
-  const std::vector<std::string>& paper_cols = kPaperColumns;
   std::vector<std::string> box_cols;
-  box_cols.reserve(paper_cols.size());
-  for (const std::string& c : paper_cols) box_cols.push_back(c + ".0");
+  box_cols.reserve(kPaperColumns.size());
+  for (const std::string& c : kPaperColumns) box_cols.push_back(c + ".0");
   const Simulated& one = paper_run();
   const Simulated box = simulate("deployment/three-axis-box.yaml", box_cols);
   ASSERT_EQ(one.columns[0].size(), box.columns[0].size());
-  for (std::size_t c = 0; c < paper_cols.size(); ++c) {
+  for (std::size_t c = 0; c < kPaperColumns.size(); ++c) {
     for (std::size_t k = 0; k < one.columns[c].size(); ++k) {
-      ASSERT_EQ(one.columns[c][k], box.columns[c][k]) << paper_cols[c] << " at tick " << k;
+      ASSERT_EQ(one.columns[c][k], box.columns[c][k]) << kPaperColumns[c] << " at tick " << k;
     }
   }
 }

@@ -1,12 +1,11 @@
 #include "plot/series.h"
 
-#include "framework/signal.h"
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 
+#include "framework/signal.h"
 #include "runtime/monitor/replay_loader.h"
 
 namespace tether::plot {
